@@ -1,0 +1,101 @@
+#pragma once
+// The construction graph: objects in creation order, evaluated in dependency
+// order, with move/set recomputing only the dependents of what changed, delete
+// cascading, and undo/redo over the command history.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "c3d/core/object.h"
+#include "c3d/core/operation_registry.h"
+
+namespace c3d {
+
+/// What a command did.
+struct CommandOutcome {
+  std::string id;                // the created, moved, set or deleted object ("" for undo/redo)
+  std::vector<std::string> ids;  // every object the command created, changed or removed
+};
+
+class Construction {
+ public:
+  explicit Construction(const OperationRegistry& registry = OperationRegistry::builtin());
+  ~Construction();
+  Construction(const Construction&) = delete;
+  Construction& operator=(const Construction&) = delete;
+
+  /// Executes one command of construction.md (a creating op, move, set,
+  /// delete, undo or redo). Throws CommandError and leaves the construction
+  /// unchanged if the command is rejected.
+  CommandOutcome apply(const nlohmann::json& command);
+
+  /// Evaluates a creating command without changing anything (the PIP's
+  /// preview). Throws CommandError like apply().
+  Evaluation preview(const nlohmann::json& command) const;
+
+  /// Live objects in creation order.
+  std::vector<ObjectView> objects() const;
+  std::size_t size() const { return live_count_; }
+  /// The live object with this id, or nullopt.
+  std::optional<ObjectView> find(std::string_view id) const;
+
+  bool can_undo() const { return cursor_ > 0; }
+  bool can_redo() const { return cursor_ < history_.size(); }
+  /// Number of commands that undo could take back (the undo position).
+  std::size_t undo_position() const { return cursor_; }
+
+  const OperationRegistry& registry() const { return registry_; }
+  /// Id of a slot (live or not) for messages and serialization.
+  const std::string& id_of_slot(int slot) const;
+
+ private:
+  struct Slot {
+    std::shared_ptr<const Definition> definition;  // null: not live
+    std::shared_ptr<const Evaluation> evaluation;
+  };
+  struct SlotChange {
+    int slot;
+    Slot before, after;
+  };
+  struct HistoryEntry {
+    std::vector<SlotChange> changes;
+    int64_t auto_id_before, auto_id_after;
+  };
+  class Parser;
+
+  CommandOutcome create(const nlohmann::json& command, const OperationSpec& op);
+  CommandOutcome move(const nlohmann::json& command);
+  CommandOutcome set(const nlohmann::json& command);
+  CommandOutcome erase(const nlohmann::json& command);
+  CommandOutcome undo();
+  CommandOutcome redo();
+
+  std::shared_ptr<const Evaluation> evaluate(const Definition& def,
+                                             const Evaluation* previous) const;
+  /// Replaces `root`'s definition and recomputes it and its dependents,
+  /// recording the changes in `entry`.
+  void redefine(int root, std::shared_ptr<const Definition> def, HistoryEntry& entry);
+  /// root and every slot depending on it, ascending (= dependency order).
+  std::vector<int> dependents_closure(int root) const;
+  void set_slot(int slot, const Slot& value);  // maintains ids and the dependents lists
+  void commit(HistoryEntry entry);
+  int slot_of(const nlohmann::json& command, const char* field) const;
+
+  const OperationRegistry& registry_;
+  std::vector<Slot> slots_;
+  std::vector<std::vector<int>> dependents_;  // per slot, ascending
+  std::vector<std::string> slot_ids_;         // id of each slot, kept after death
+  std::map<std::string, int, std::less<>> live_ids_;
+  std::size_t live_count_ = 0;
+  std::vector<HistoryEntry> history_;
+  std::size_t cursor_ = 0;
+  int64_t auto_id_ = 0;
+  mutable std::vector<uint32_t> visit_mark_;
+  mutable uint32_t visit_epoch_ = 0;
+};
+
+}  // namespace c3d

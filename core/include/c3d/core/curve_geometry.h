@@ -1,0 +1,69 @@
+#pragma once
+// A parametric space curve with exact derivatives up to the third. Every curve
+// kind of the construction language (line, circle, ellipse, B-spline, helix,
+// intersection curve, sweep edge) implements it, so that the differential
+// geometry tools see one interface.
+#include <memory>
+#include <string>
+
+#include <Standard_Handle.hxx>
+
+#include "c3d/core/bbox.h"
+#include "c3d/core/vec.h"
+
+class Geom_Curve;
+
+namespace c3d {
+
+/// Position and first three derivatives of a curve with respect to its own
+/// parameter t (metres, metres per unit t, ...).
+struct CurveJet {
+  Vec3 p, d1, d2, d3;
+};
+
+class CurveGeometry {
+ public:
+  virtual ~CurveGeometry() = default;
+
+  virtual double first_parameter() const = 0;
+  virtual double last_parameter() const = 0;
+  /// A periodic curve wraps its parameter (circles, ellipses, closed splines).
+  virtual bool is_periodic() const { return false; }
+  /// Start and end coincide.
+  virtual bool is_closed() const;
+  /// An unbounded curve (a line): parameters beyond the range are valid.
+  virtual bool is_unbounded() const { return false; }
+
+  /// Exact position and derivatives at t (closed forms or the representation's
+  /// own derivatives, never difference quotients).
+  virtual CurveJet jet(double t) const = 0;
+  virtual Vec3 point(double t) const { return jet(t).p; }
+
+  /// Parameter of the point of the curve nearest to q (global search by
+  /// sampling, then Newton on the exact derivatives).
+  virtual double nearest_parameter(const Vec3& q) const;
+  /// Parameter mapped into the range (wrapped if periodic, clamped otherwise).
+  double normalize_parameter(double t) const;
+
+  /// Arc length over the whole range (closed form or Gauss-Legendre on |x'|).
+  virtual double length() const;
+  virtual BBox bbox() const;
+
+  /// An OpenCASCADE curve for display, export and topological algorithms.
+  /// Exact where OCCT can represent the curve, else an approximation.
+  virtual opencascade::handle<Geom_Curve> to_occt() const = 0;
+
+  /// Appends an exact, canonical description (for the state hash).
+  virtual void append_canonical(std::string& out) const;
+
+ protected:
+  /// Number of samples per unit of parameter range used by the default search.
+  virtual int search_samples() const { return 64; }
+};
+
+using CurvePtr = std::shared_ptr<const CurveGeometry>;
+
+/// Gauss-Legendre arc length of c over [a, b], adaptively subdivided.
+double integrate_arc_length(const CurveGeometry& c, double a, double b);
+
+}  // namespace c3d

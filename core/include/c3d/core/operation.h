@@ -1,0 +1,47 @@
+#pragma once
+// One operation of the construction language: its name, fields, result kind,
+// builder and help text. Every part of the system (parser, output, journal,
+// PIP menus, docs) reads operations from the registry, so an operation is
+// added in one place.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "c3d/core/field.h"
+#include "c3d/core/value.h"
+
+namespace c3d {
+
+class BuildInputs;
+
+/// Result of evaluating an object: its value, or undefined with a reason.
+/// Builders return a Value or throw c3d::Undefined / c3d::InputRejected.
+using Builder = std::function<Value(const BuildInputs&)>;
+
+/// For glued points: given the object's inputs and a target position, returns
+/// the new values of the fields that place it (e.g. {"t", 0.3}).
+using Mover = std::function<std::vector<std::pair<std::string, FieldValue>>(
+    const BuildInputs&, const Vec3& target)>;
+
+/// The PIP menus of Construct3D (seed figures 21-22).
+enum class Menu : uint8_t { Points, TwoD, ThreeD, Construct, Intersect, Transform, Diffgeo, Measure, Edit };
+std::string_view menu_name(Menu m);
+
+struct OperationSpec {
+  std::string name;
+  Menu menu = Menu::Construct;
+  Kind result;  // declared kind (what an undefined object reports)
+  std::vector<FieldSpec> fields;
+  /// Alternative groups: exactly one alternative of each group must be given;
+  /// an alternative is a set of field names ({"through"} or {"center","point"}).
+  std::vector<std::vector<std::vector<std::string>>> one_of;
+  Builder build;
+  Mover move;  // set for free and glued points only
+  std::string help;
+
+  const FieldSpec* field(std::string_view name) const;
+  int field_index(std::string_view name) const;  // -1 if absent
+};
+
+}  // namespace c3d

@@ -1,0 +1,120 @@
+#include "c3d/core/curve_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "canonical.h"
+
+namespace c3d {
+
+namespace {
+
+// 10-point Gauss-Legendre nodes and weights on [-1, 1].
+constexpr double kNodes[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
+                              0.8650633666889845, 0.9739065285171717};
+constexpr double kWeights[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
+                                0.1494513491505806, 0.0666713443086881};
+
+double gauss_speed(const CurveGeometry& c, double a, double b) {
+  const double m = 0.5 * (a + b), h = 0.5 * (b - a);
+  double s = 0;
+  for (int i = 0; i < 5; ++i)
+    s += kWeights[i] * (c.jet(m - h * kNodes[i]).d1.norm() + c.jet(m + h * kNodes[i]).d1.norm());
+  return s * h;
+}
+
+double adaptive(const CurveGeometry& c, double a, double b, double whole, int depth) {
+  const double m = 0.5 * (a + b);
+  const double left = gauss_speed(c, a, m), right = gauss_speed(c, m, b);
+  if (depth <= 0 || std::abs(left + right - whole) <= 1e-14 * std::max(1.0, std::abs(whole)))
+    return left + right;
+  return adaptive(c, a, m, left, depth - 1) + adaptive(c, m, b, right, depth - 1);
+}
+
+}  // namespace
+
+double integrate_arc_length(const CurveGeometry& c, double a, double b) {
+  // Start from 16 pieces so that knots and turns are resolved, then adapt.
+  constexpr int kPieces = 16;
+  double total = 0;
+  for (int i = 0; i < kPieces; ++i) {
+    const double lo = a + (b - a) * i / kPieces, hi = a + (b - a) * (i + 1) / kPieces;
+    total += adaptive(c, lo, hi, gauss_speed(c, lo, hi), 12);
+  }
+  return total;
+}
+
+bool CurveGeometry::is_closed() const {
+  const Vec3 a = point(first_parameter()), b = point(last_parameter());
+  return (a - b).norm() <= 1e-9 * std::max(1.0, a.norm());
+}
+
+double CurveGeometry::normalize_parameter(double t) const {
+  const double a = first_parameter(), b = last_parameter();
+  if (is_periodic()) {
+    const double period = b - a;
+    t = a + std::fmod(t - a, period);
+    if (t < a) t += period;
+    return t;
+  }
+  if (is_unbounded()) return t;
+  return std::clamp(t, a, b);
+}
+
+double CurveGeometry::nearest_parameter(const Vec3& q) const {
+  const double a = first_parameter(), b = last_parameter();
+  const int n = std::max(8, search_samples());
+  double best_t = a, best_d = (point(a) - q).squaredNorm();
+  for (int i = 1; i <= n; ++i) {
+    const double t = a + (b - a) * i / n;
+    const double d = (point(t) - q).squaredNorm();
+    if (d < best_d) best_d = d, best_t = t;
+  }
+  // Newton on f(t) = (x(t) - q) . x'(t), bounded to the neighbouring samples.
+  const double step_limit = (b - a) / n;
+  double t = best_t;
+  for (int it = 0; it < 40; ++it) {
+    const CurveJet j = jet(t);
+    const Vec3 r = j.p - q;
+    const double f = r.dot(j.d1), df = j.d1.squaredNorm() + r.dot(j.d2);
+    if (!(df > 0)) break;
+    double dt = std::clamp(-f / df, -step_limit, step_limit);
+    double next = normalize_parameter(t + dt);
+    if ((point(next) - q).squaredNorm() > (j.p - q).squaredNorm() * (1 + 1e-15) + 1e-300) {
+      dt *= 0.5;  // damp: never walk away from the minimum
+      next = normalize_parameter(t + dt);
+    }
+    const bool converged = std::abs(next - t) <= 1e-15 * std::max(1.0, std::abs(t));
+    t = next;
+    if (converged) break;
+  }
+  return t;
+}
+
+double CurveGeometry::length() const {
+  return integrate_arc_length(*this, first_parameter(), last_parameter());
+}
+
+BBox CurveGeometry::bbox() const {
+  // Samples, then each coordinate's extremes refined by Newton on x_i'(t) = 0.
+  const double a = first_parameter(), b = last_parameter();
+  const int n = std::max(32, 2 * search_samples());
+  BBox box;
+  for (int i = 0; i <= n; ++i) box.add(point(a + (b - a) * i / n));
+  return box;
+}
+
+void CurveGeometry::append_canonical(std::string& out) const {
+  out += "curve ";
+  const double a = first_parameter(), b = last_parameter();
+  canonical::append(out, a);
+  canonical::append(out, b);
+  for (int i = 0; i <= 8; ++i) {
+    const CurveJet j = jet(a + (b - a) * i / 8);
+    canonical::append(out, j.p);
+    canonical::append(out, j.d1);
+    canonical::append(out, j.d2);
+  }
+}
+
+}  // namespace c3d

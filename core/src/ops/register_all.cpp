@@ -1,0 +1,13 @@
+#include "ops/register_ops.h"
+
+namespace c3d::ops {
+
+void register_all(OperationRegistry& r) {
+  register_point_ops(r);
+  register_line_plane_ops(r);
+  register_conic_solid_ops(r);
+  register_curve_surface_ops(r);
+  register_measurement_ops(r);
+}
+
+}  // namespace c3d::ops

@@ -1,0 +1,131 @@
+#include "c3d/core/scene_writer.h"
+
+#include "c3d/core/errors.h"
+
+namespace c3d {
+
+namespace {
+
+nlohmann::ordered_json vec(const Vec3& v) { return nlohmann::ordered_json::array({v.x(), v.y(), v.z()}); }
+
+nlohmann::ordered_json bbox_json(const BBox& b) {
+  if (b.is_empty()) return nullptr;
+  return nlohmann::ordered_json::array({vec(b.min), vec(b.max)});
+}
+
+BBox point_box(const Vec3& p) {
+  BBox b;
+  b.add(p);
+  return b;
+}
+
+}  // namespace
+
+void value_to_json(const Value& value, nlohmann::ordered_json& o) {
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, PointValue>) {
+          o["point"] = vec(x.point);
+          o["bbox"] = bbox_json(point_box(x.point));
+        } else if constexpr (std::is_same_v<T, LineValue>) {
+          o["point"] = vec(x.point);
+          o["direction"] = vec(x.direction);
+          if (x.segment) {
+            o["from"] = vec(x.segment->first);
+            o["to"] = vec(x.segment->second);
+          }
+          o["bbox"] = bbox_json(as_curve(value)->bbox());
+        } else if constexpr (std::is_same_v<T, PlaneValue>) {
+          o["point"] = vec(x.point);
+          o["normal"] = vec(x.normal);
+          o["bbox"] = bbox_json(point_box(x.point));
+        } else if constexpr (std::is_same_v<T, CircleValue>) {
+          o["center"] = vec(x.center);
+          o["normal"] = vec(x.normal);
+          o["radius"] = x.radius;
+          o["bbox"] = bbox_json(as_curve(value)->bbox());
+        } else if constexpr (std::is_same_v<T, EllipseValue>) {
+          o["center"] = vec(x.center);
+          o["normal"] = vec(x.normal);
+          o["major_direction"] = vec(x.major_direction);
+          o["major_radius"] = x.major_radius;
+          o["minor_radius"] = x.minor_radius;
+          o["bbox"] = bbox_json(as_curve(value)->bbox());
+        } else if constexpr (std::is_same_v<T, SphereValue>) {
+          o["center"] = vec(x.center);
+          o["radius"] = x.radius;
+          o["bbox"] = bbox_json(as_surface(value)->bbox());
+        } else if constexpr (std::is_same_v<T, FrameValue>) {
+          o["origin"] = vec(x.origin);
+          o["tangent"] = vec(x.tangent);
+          o["normal"] = vec(x.normal);
+          o["binormal"] = vec(x.binormal);
+          o["curvature"] = x.curvature;
+          o["torsion"] = x.torsion;
+          o["bbox"] = bbox_json(point_box(x.origin));
+        } else if constexpr (std::is_same_v<T, CurvaturesValue>) {
+          o["point"] = vec(x.point);
+          o["k1"] = x.k1;
+          o["k2"] = x.k2;
+          o["dir1"] = vec(x.dir1);
+          o["dir2"] = vec(x.dir2);
+          o["normal"] = vec(x.normal);
+          o["gaussian"] = x.gaussian;
+          o["mean"] = x.mean;
+          o["class"] = x.classification;
+        } else if constexpr (std::is_same_v<T, ScalarValue>) {
+          o["value"] = x.value;
+        } else if constexpr (std::is_same_v<T, CurveValue>) {
+          const auto& c = *x.curve;
+          o["length"] = c.length();
+          o["start"] = vec(c.point(c.first_parameter()));
+          o["end"] = vec(c.point(c.last_parameter()));
+          o["closed"] = c.is_closed();
+          o["bbox"] = bbox_json(c.bbox());
+        } else if constexpr (std::is_same_v<T, SurfaceValue>) {
+          try {
+            o["area"] = x.surface->area();
+          } catch (const Undefined&) {
+            o["area"] = nullptr;
+          }
+          o["bbox"] = bbox_json(x.surface->bbox());
+        } else if constexpr (std::is_same_v<T, SolidValue>) {
+          o["volume"] = x.solid->volume();
+          o["area"] = x.solid->area();
+          o["bbox"] = bbox_json(x.solid->bbox());
+        }
+      },
+      value);
+}
+
+nlohmann::ordered_json object_to_json(const Construction&, const ObjectView& v) {
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  o["id"] = v.definition.id;
+  o["op"] = v.definition.op->name;
+  o["kind"] = std::string(kind_name(v.evaluation.kind));
+  o["defined"] = v.evaluation.defined();
+  if (v.evaluation.defined()) value_to_json(*v.evaluation.value, o);
+  else o["reason"] = v.evaluation.reason;
+  return o;
+}
+
+std::string construction_to_text(const Construction& c) {
+  std::string out = "{\"objects\": [";
+  bool first = true;
+  for (const auto& v : c.objects()) {
+    out += first ? "\n  " : ",\n  ";
+    out += object_to_json(c, v).dump();
+    first = false;
+  }
+  out += first ? "]}\n" : "\n]}\n";
+  return out;
+}
+
+nlohmann::ordered_json construction_to_json(const Construction& c) {
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  for (const auto& v : c.objects()) objects.push_back(object_to_json(c, v));
+  return {{"objects", std::move(objects)}};
+}
+
+}  // namespace c3d

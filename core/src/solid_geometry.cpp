@@ -1,0 +1,64 @@
+#include "c3d/core/solid_geometry.h"
+
+#include <BRepBndLib.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepGProp.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+
+#include "c3d/core/errors.h"
+#include "canonical.h"
+#include "geometry/occt_convert.h"
+#include "geometry/occt_surface.h"
+
+namespace c3d {
+
+SolidGeometry::SolidGeometry(TopoDS_Shape shape) : shape_(std::move(shape)) {
+  if (shape_.IsNull()) throw Undefined("the solid is empty");
+  GProp_GProps volume, surface;
+  BRepGProp::VolumeProperties(shape_, volume);
+  BRepGProp::SurfaceProperties(shape_, surface);
+  volume_ = volume.Mass();
+  area_ = surface.Mass();
+  if (!(volume_ > 0)) throw Undefined("the solid is empty (its volume is zero)");
+  for (TopExp_Explorer ex(shape_, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& f = TopoDS::Face(ex.Current());
+    ParameterBounds b;
+    BRepTools::UVBounds(f, b.u0, b.u1, b.v0, b.v1);
+    faces_.push_back(std::make_shared<OcctSurface>(BRep_Tool::Surface(f), b));
+  }
+  Bnd_Box box;
+  BRepBndLib::AddOptimal(shape_, box, false, false);
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  bbox_.add(Vec3(x0, y0, z0));
+  bbox_.add(Vec3(x1, y1, z1));
+}
+
+std::size_t SolidGeometry::nearest_face(const Vec3& q) const {
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  const TopoDS_Shape v = BRepBuilderAPI_MakeVertex(to_gp_pnt(q)).Shape();
+  std::size_t i = 0;
+  for (TopExp_Explorer ex(shape_, TopAbs_FACE); ex.More(); ex.Next(), ++i) {
+    BRepExtrema_DistShapeShape d(v, ex.Current());
+    if (d.IsDone() && d.Value() < best_d - 1e-12) best_d = d.Value(), best = i;
+  }
+  return best;
+}
+
+void SolidGeometry::append_canonical(std::string& out) const {
+  out += "solid ";
+  canonical::append(out, volume_);
+  canonical::append(out, area_);
+  canonical::append(out, bbox_.min);
+  canonical::append(out, bbox_.max);
+  for (const auto& f : faces_) f->append_canonical(out);
+}
+
+}  // namespace c3d

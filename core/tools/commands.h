@@ -1,0 +1,14 @@
+#pragma once
+// The subcommands of the `c3d` executable. Each adds itself to the app and
+// returns the function that runs it (its exit code).
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace c3d::tools {
+
+using Runner = std::function<int()>;
+
+Runner add_eval_command(CLI::App& app);
+
+}  // namespace c3d::tools
