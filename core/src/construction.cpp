@@ -219,7 +219,10 @@ void Construction::redefine(int root, std::shared_ptr<const Definition> def, His
     Slot root_after{def, nullptr};
     try {
       // Evaluate the root against current inputs (its inputs are not in `order`).
-      root_after.evaluation = evaluate(*def, slots_[root].evaluation.get());
+      // A changed definition (set index, ...) starts afresh; a glued or free
+      // point's move keeps the branch memory of its dependents only.
+      const bool same = def->fields == slots_[root].definition->fields;
+      root_after.evaluation = evaluate(*def, same ? slots_[root].evaluation.get() : nullptr);
     } catch (const InputRejected& e) {
       throw CommandError(e.what());
     }

@@ -91,6 +91,12 @@ double CurveGeometry::nearest_parameter(const Vec3& q) const {
   return t;
 }
 
+CurveJet CurveGeometry::jet_near(const Vec3& p, double& distance) const {
+  const CurveJet j = jet(nearest_parameter(p));
+  distance = (j.p - p).norm();
+  return j;
+}
+
 double CurveGeometry::length() const {
   return integrate_arc_length(*this, first_parameter(), last_parameter());
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -93,7 +94,7 @@ Vec3 third_order(const SurfaceJet& j, const Vec2& a) {
 
 /// The part of d^k/dt^k S(a(t)) that does not contain a^(k) (Faa di Bruno):
 /// k = 1: 0; k = 2: S_ij a_i' a_j'; k = 3: S_ijk a_i' a_j' a_k' + 3 S_ij a_i'' a_j'.
-Vec3 lower_order_terms(const SurfaceJet& j, const std::array<Vec2, 4>& a, int k) {
+Vec3 lower_order_terms(const SurfaceJet& j, const std::array<Vec2, 4>& a, std::size_t k) {
   switch (k) {
     case 2:
       return second_order(j, a[1], a[1]);
@@ -309,13 +310,13 @@ CurveJet jet_from(const SurfaceJet& j1, const SurfaceJet& j2, const SeedJet& see
   x[0] = j1.p;
   da[0] = Vec2::Zero();
   db[0] = Vec2::Zero();
-  for (int k = 1; k <= 3; ++k) {
+  for (std::size_t k = 1; k <= 3; ++k) {
     const Vec3 r1 = lower_order_terms(j1, da, k);
     const Vec3 r2 = lower_order_terms(j2, db, k);
     // h^(k) = sum_j binom(k, j) (x - c)^(k-j) . c^(j+1) = 0; the j = 0 term holds
     // the unknown S1_i a_i^(k) . c'.
     double known = (r1 - c[k]).dot(c[1]);
-    for (int j = 1; j <= k; ++j) known += kBinomial[k][j] * (x[k - j] - c[k - j]).dot(c[j + 1]);
+    for (std::size_t j = 1; j <= k; ++j) known += kBinomial[k][j] * (x[k - j] - c[k - j]).dot(c[j + 1]);
     Vec4 rhs;
     rhs.head<3>() = r2 - r1;
     rhs[3] = -known / c1_norm;
@@ -360,9 +361,9 @@ std::optional<IntersectionParameters> refine_intersection_nearest(const SurfaceG
                                     n1.cross(dn2_v)};
     const Vec3 r = j1.p - q;
     value = r.dot(t_unit);
-    for (int i = 0; i < 4; ++i) {
+    for (std::size_t i = 0; i < 4; ++i) {
       const Vec3 dt_unit = (dt[i] - t_unit * t_unit.dot(dt[i])) / tn;
-      gradient[i] = r.dot(dt_unit);
+      gradient[static_cast<Eigen::Index>(i)] = r.dot(dt_unit);
     }
     gradient[0] += j1.du.dot(t_unit);
     gradient[1] += j1.dv.dot(t_unit);

@@ -78,7 +78,11 @@ void value_to_json(const Value& value, nlohmann::ordered_json& o) {
           o["value"] = x.value;
         } else if constexpr (std::is_same_v<T, CurveValue>) {
           const auto& c = *x.curve;
-          o["length"] = c.length();
+          try {
+            o["length"] = c.length();
+          } catch (const Undefined&) {
+            o["length"] = nullptr;  // an implicit curve that could not be followed everywhere
+          }
           o["start"] = vec(c.point(c.first_parameter()));
           o["end"] = vec(c.point(c.last_parameter()));
           o["closed"] = c.is_closed();

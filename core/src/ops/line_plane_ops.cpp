@@ -4,6 +4,7 @@
 #include "c3d/core/build_inputs.h"
 #include "ops/field_specs.h"
 #include "ops/geometry_checks.h"
+#include "ops/analytic_intersections.h"
 #include "ops/on_object.h"
 #include "ops/register_ops.h"
 
@@ -41,20 +42,6 @@ Value build_plane_normal_to_line(const BuildInputs& in) {
 
 Value build_line_normal_to_plane(const BuildInputs& in) {
   return LineValue{point_of(in.ref("point")), in.ref_as<PlaneValue>("plane").normal, {}};
-}
-
-/// Intersection point of two coplanar, non-parallel lines.
-Vec3 intersect_lines(const LineValue& l1, const LineValue& l2) {
-  const Vec3 w = l1.point - l2.point;
-  const double b = l1.direction.dot(l2.direction);
-  const double denom = 1 - b * b;
-  if (!(denom > 1e-14)) throw Undefined("the lines are parallel, so they do not meet");
-  const double d = l1.direction.dot(w), e = l2.direction.dot(w);
-  const double s = (b * e - d) / denom, t = (e - b * d) / denom;
-  const Vec3 p1 = l1.point + s * l1.direction, p2 = l2.point + t * l2.direction;
-  if ((p1 - p2).norm() > 1e-9 * scale_of(l1.point, l2.point))
-    throw Undefined("the lines are skew, so they do not meet");
-  return 0.5 * (p1 + p2);
 }
 
 Value build_angle_bisector(const BuildInputs& in) {

@@ -15,9 +15,8 @@ Vec3 glued_position(const BuildInputs& in) {
   const Value& object = in.ref("object");
   if (CurvePtr c = as_curve(object)) {
     if (in.has("uv")) throw InputRejected("field 'uv' is for surfaces; a curve takes 't' or 'near'");
-    const double t = in.has("t") ? c->normalize_parameter(in.number("t"))
-                                 : c->nearest_parameter(in.vec3("near"));
-    return c->point(t);
+    if (in.has("t")) return c->point(c->normalize_parameter(in.number("t")));
+    return c->nearest_point(in.vec3("near"));
   }
   if (in.has("t")) throw InputRejected("field 't' is for curves; a surface takes 'uv' or 'near'");
   if (auto* solid = std::get_if<SolidValue>(&object)) {

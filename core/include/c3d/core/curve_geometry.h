@@ -42,6 +42,14 @@ class CurveGeometry {
   /// Parameter of the point of the curve nearest to q (global search by
   /// sampling, then Newton on the exact derivatives).
   virtual double nearest_parameter(const Vec3& q) const;
+  /// The point of the curve nearest to q. Curves defined implicitly (surface
+  /// intersections) refine it exactly onto their defining surfaces.
+  virtual Vec3 nearest_point(const Vec3& q) const { return point(nearest_parameter(q)); }
+  /// The jet at the curve point nearest to p, and that point's distance from p.
+  /// The derivatives may be taken with respect to a local parameter: only
+  /// parametrization-invariant quantities (frame, curvature, torsion) may be
+  /// read from them.
+  virtual CurveJet jet_near(const Vec3& p, double& distance) const;
   /// Parameter mapped into the range (wrapped if periodic, clamped otherwise).
   double normalize_parameter(double t) const;
 
