@@ -6,7 +6,7 @@ c3d_add_executable(c3d_unit_tests ${C3D_UNIT_TESTS})
 target_link_libraries(c3d_unit_tests PRIVATE c3d::core GTest::gtest_main)
 target_compile_definitions(c3d_unit_tests PRIVATE
   C3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  C3D_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference/eval"
+  C3D_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/reference/eval"
   C3D_BINARY="$<TARGET_FILE:c3d>")
 gtest_discover_tests(c3d_unit_tests DISCOVERY_TIMEOUT 60)
 
