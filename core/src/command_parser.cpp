@@ -235,10 +235,11 @@ void parse_attributes(const nlohmann::json& c, Attributes& a) {
     a.visible = it->get<bool>();
   }
   if (auto it = c.find("color"); it != c.end()) {
-    const bool ok = it->is_string() && it->get<std::string>().size() == 7 &&
-                    it->get<std::string>()[0] == '#' &&
-                    std::all_of(it->get<std::string>().begin() + 1, it->get<std::string>().end(),
-                                [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)); });
+    const std::string text = it->is_string() ? it->get<std::string>() : std::string();
+    const bool ok = text.size() == 7 && text[0] == '#' &&
+                    std::all_of(text.begin() + 1, text.end(), [](char ch) {
+                      return std::isxdigit(static_cast<unsigned char>(ch)) != 0;
+                    });
     if (!ok) throw CommandError("field 'color': expected \"#rrggbb\"");
     a.color = it->get<std::string>();
   }

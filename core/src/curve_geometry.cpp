@@ -98,7 +98,13 @@ CurveJet CurveGeometry::jet_near(const Vec3& p, double& distance) const {
 }
 
 double CurveGeometry::length() const {
-  return integrate_arc_length(*this, first_parameter(), last_parameter());
+  double total = 0, from = first_parameter();
+  for (double b : breakpoints()) {
+    if (b <= from || b >= last_parameter()) continue;
+    total += integrate_arc_length(*this, from, b);
+    from = b;
+  }
+  return total + integrate_arc_length(*this, from, last_parameter());
 }
 
 BBox CurveGeometry::bbox() const {

@@ -137,8 +137,8 @@ using FourthEquation =
 struct Evaluation {
   IntersectionParameters x;
   SurfaceJet j1, j2;
-  Vec4 f;
-  Mat4 jacobian;
+  Vec4 f = Vec4::Zero();
+  Mat4 jacobian = Mat4::Zero();
   double sin_angle = 0.0;  // between the normals
   double size = 1.0;
   bool ok = false;

@@ -39,7 +39,7 @@ nlohmann::json parse_command_line(const std::string& line) {
           return !too_deep;
         },
         true);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     if (too_deep) throw Error("the JSON is nested too deeply (more than 16 levels)");
     std::string what = e.what();
     // nlohmann's message starts with "[json.exception.parse_error.101] ": drop it.

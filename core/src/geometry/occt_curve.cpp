@@ -40,6 +40,13 @@ BBox OcctCurve::bbox() const {
   return b;
 }
 
+std::vector<double> OcctCurve::breakpoints() const {
+  std::vector<double> out;
+  if (auto bs = opencascade::handle<Geom_BSplineCurve>::DownCast(curve_))
+    for (int i = 1; i <= bs->NbKnots(); ++i) out.push_back(bs->Knot(i));
+  return out;
+}
+
 void OcctCurve::append_canonical(std::string& out) const {
   if (auto bs = opencascade::handle<Geom_BSplineCurve>::DownCast(curve_)) {
     out += "bspline ";

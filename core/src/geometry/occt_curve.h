@@ -18,6 +18,7 @@ class OcctCurve final : public CurveGeometry {
   opencascade::handle<Geom_Curve> to_occt() const override { return curve_; }
   void append_canonical(std::string& out) const override;
   BBox bbox() const override;
+  std::vector<double> breakpoints() const override;
 
  private:
   int search_samples() const override { return samples_; }

@@ -5,6 +5,7 @@
 // geometry tools see one interface.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Standard_Handle.hxx>
 
@@ -52,6 +53,10 @@ class CurveGeometry {
   virtual CurveJet jet_near(const Vec3& p, double& distance) const;
   /// Parameter mapped into the range (wrapped if periodic, clamped otherwise).
   double normalize_parameter(double t) const;
+
+  /// Parameters inside the range where a derivative may jump (B-spline knots);
+  /// quadratures split there.
+  virtual std::vector<double> breakpoints() const { return {}; }
 
   /// Arc length over the whole range (closed form or Gauss-Legendre on |x'|).
   virtual double length() const;
