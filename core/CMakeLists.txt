@@ -12,9 +12,9 @@ target_include_directories(c3d_core SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(c3d_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
          TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
-         TKShHealing TKOffset TKMesh
+         TKShHealing TKOffset TKMesh TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKSTL
   PRIVATE OpenSSL::Crypto)
 
 find_package(CLI11 REQUIRED)
-c3d_add_executable(c3d tools/c3d_main.cpp tools/eval_command.cpp)
+c3d_add_executable(c3d tools/c3d_main.cpp tools/eval_command.cpp tools/export_command.cpp)
 target_link_libraries(c3d PRIVATE c3d::core CLI11::CLI11)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     runners[app.get_subcommands({}).at(before)] = std::move(r);
   };
   add(c3d::tools::add_eval_command);
+  add(c3d::tools::add_export_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,5 +10,6 @@ namespace c3d::tools {
 using Runner = std::function<int()>;
 
 Runner add_eval_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
 
 }  // namespace c3d::tools
