@@ -31,8 +31,8 @@ std::string short_vec(const nlohmann::ordered_json& v) {
 void print_summary(const Construction& c, std::ostream& out) {
   for (const auto& o : c.objects()) {
     const nlohmann::ordered_json j = object_to_json(c, o);
-    out << "  " << std::left << std::setw(10) << o.definition.id << std::setw(20)
-        << o.definition.op->name << std::setw(11) << j["kind"].get<std::string>();
+    out << "  " << std::left << std::setw(10) << o.definition.id << " " << std::setw(20)
+        << o.definition.op->name << " " << std::setw(11) << j["kind"].get<std::string>();
     if (!o.evaluation.defined()) {
       out << "undefined: " << o.evaluation.reason << "\n";
       continue;
