@@ -116,6 +116,11 @@ BBox CurveGeometry::bbox() const {
   return box;
 }
 
+const BBox& CurveGeometry::cached_bbox() const {
+  std::call_once(bbox_once_, [this] { bbox_ = bbox(); });
+  return bbox_;
+}
+
 void CurveGeometry::append_canonical(std::string& out) const {
   out += "curve ";
   const double a = first_parameter(), b = last_parameter();

@@ -26,8 +26,61 @@ SeedJet IntersectionCurve::seed_jet(double t) const {
   return {to_vec3(p), to_vec3(d1), to_vec3(d2), to_vec3(d3), to_vec3(d4)};
 }
 
+const std::vector<IntersectionCurve::Sample>& IntersectionCurve::samples() const {
+  std::call_once(samples_once_, [this] {
+    constexpr int kSamples = 48;
+    std::optional<IntersectionParameters> previous;
+    for (int i = 0; i <= kSamples; ++i) {
+      const double t = first_ + (last_ - first_) * i / kSamples;
+      const SeedJet s = seed_jet(t);
+      IntersectionParameters guess =
+          previous ? *previous : IntersectionParameters{s1_->nearest_uv(s.p), s2_->nearest_uv(s.p)};
+      auto r = refine_intersection_in_plane(*s1_, *s2_, s.p, s.d1, guess);
+      if (!r) r = refine_intersection_in_plane(
+                  *s1_, *s2_, s.p, s.d1, {s1_->nearest_uv(s.p), s2_->nearest_uv(s.p)});
+      if (!r) continue;
+      previous = r;
+      samples_.push_back({t, s1_->point(r->uv1.x(), r->uv1.y()), *r});
+    }
+  });
+  return samples_;
+}
+
 IntersectionParameters IntersectionCurve::guess_near(const Vec3& q) const {
+  const auto& s = samples();
+  const Sample* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Sample& x : s) {
+    const double d = (x.p - q).squaredNorm();
+    if (d < best_d) best_d = d, best = &x;
+  }
+  // A sample of this part close to q is the best start; a q far from the part
+  // (another branch of the same two surfaces) starts from the surfaces' own
+  // nearest points, so that it converges to the branch through q.
+  const double scale = std::max(1.0, cached_bbox().diagonal());
+  if (best && std::sqrt(best_d) <= 1e-2 * scale) return best->at;
   return {s1_->nearest_uv(q), s2_->nearest_uv(q)};
+}
+
+double IntersectionCurve::seed_parameter_near(const Vec3& q) const {
+  const auto& s = samples();
+  double t = s.empty() ? first_ : s.front().t;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Sample& x : s) {
+    const double d = (x.p - q).squaredNorm();
+    if (d < best_d) best_d = d, t = x.t;
+  }
+  // A few Newton steps on the seed alone.
+  for (int it = 0; it < 8; ++it) {
+    gp_Pnt p;
+    gp_Vec d1, d2;
+    seed_->D2(t, p, d1, d2);
+    const Vec3 r = to_vec3(p) - q;
+    const double f = r.dot(to_vec3(d1)), df = d1.SquareMagnitude() + r.dot(to_vec3(d2));
+    if (!(df > 0)) break;
+    t = normalize_parameter(t - f / df);
+  }
+  return t;
 }
 
 IntersectionParameters IntersectionCurve::refine_at(double t, const SeedJet& s) const {
@@ -50,14 +103,9 @@ Vec3 IntersectionCurve::point(double t) const {
 }
 
 double IntersectionCurve::nearest_parameter(const Vec3& q) const {
-  // Search on the seed (cheap), then polish with Newton on the exact curve.
+  // Start from the seed (cheap), then polish with Newton on the exact curve.
+  const double best_t = seed_parameter_near(q);
   const int n = 64;
-  double best_t = first_, best_d = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= n; ++i) {
-    const double t = first_ + (last_ - first_) * i / n;
-    const double d = (to_vec3(seed_->Value(t)) - q).squaredNorm();
-    if (d < best_d) best_d = d, best_t = t;
-  }
   double t = best_t;
   const double limit = (last_ - first_) / n;
   for (int it = 0; it < 30; ++it) {
@@ -85,7 +133,7 @@ CurveJet IntersectionCurve::jet_near(const Vec3& p, double& distance) const {
   const Vec3 x = s1_->point(r->uv1.x(), r->uv1.y());
   distance = (x - p).norm();
   // Orient the local parametrization like the seed near this point.
-  const double t = nearest_parameter(x);
+  const double t = seed_parameter_near(x);
   gp_Pnt sp;
   gp_Vec sd;
   seed_->D1(t, sp, sd);

@@ -3,6 +3,9 @@
 // refined onto both surfaces by Newton's method and derivatives come from the
 // surfaces' derivatives by implicit differentiation. OpenCASCADE's
 // approximating curve serves only as a seed (parameter, orientation, display).
+#include <mutex>
+#include <vector>
+
 #include <Geom_Curve.hxx>
 
 #include "c3d/core/curve_geometry.h"
@@ -35,7 +38,19 @@ class IntersectionCurve final : public CurveGeometry {
   SeedJet seed_jet(double t) const;
   IntersectionParameters refine_at(double t, const SeedJet& s) const;
   IntersectionParameters guess_near(const Vec3& q) const;
+  /// Seed parameter nearest to q (on the seed only: cheap).
+  double seed_parameter_near(const Vec3& q) const;
+  struct Sample {
+    double t;
+    Vec3 p;
+    IntersectionParameters at;
+  };
+  /// Samples of the exact curve along the seed, followed by continuation,
+  /// giving Newton good starting parameters anywhere on the branch.
+  const std::vector<Sample>& samples() const;
   SurfacePtr s1_, s2_;
+  mutable std::once_flag samples_once_;
+  mutable std::vector<Sample> samples_;
   opencascade::handle<Geom_Curve> seed_;
   double first_, last_;
   bool periodic_;

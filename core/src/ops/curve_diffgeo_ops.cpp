@@ -18,7 +18,7 @@ CurveJet jet_at_point(const BuildInputs& in) {
   const Vec3 p = point_of(in.ref("point"));
   double distance = 0;
   const CurveJet j = c->jet_near(p, distance);
-  BBox box = c->is_unbounded() ? BBox{} : c->bbox();
+  BBox box = c->is_unbounded() ? BBox{} : c->cached_bbox();
   box.add(p);
   if (!(distance <= on_object_tolerance(box)))
     parameter_on_curve(*c, p, in.ref_id("point"), in.ref_id("curve"));  // throws the message

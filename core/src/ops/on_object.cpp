@@ -21,7 +21,7 @@ double parameter_on_curve(const CurveGeometry& c, const Vec3& p, const std::stri
                           const std::string& curve_id) {
   const double t = c.nearest_parameter(p);
   const double d = (c.point(t) - p).norm();
-  BBox box = c.is_unbounded() ? BBox{} : c.bbox();
+  BBox box = c.is_unbounded() ? BBox{} : c.cached_bbox();
   box.add(p);
   if (!(d <= on_object_tolerance(box)))
     throw InputRejected("point '" + point_id + "' is not on the curve '" + curve_id + "' (it is " +

@@ -35,7 +35,7 @@ Vec3 direction_at(const BuildInputs& in, const Vec3& p) {
   const CurvePtr c = as_curve(d);
   double distance = 0;
   const CurveJet j = c->jet_near(p, distance);
-  BBox box = c->bbox();
+  BBox box = c->cached_bbox();
   box.add(p);
   if (!(distance <= on_object_tolerance(box)))
     throw InputRejected("the curve '" + in.ref_id("direction") + "' does not pass through '" +

@@ -4,6 +4,7 @@
 // intersection curve, sweep edge) implements it, so that the differential
 // geometry tools see one interface.
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,8 @@ class CurveGeometry {
   /// Arc length over the whole range (closed form or Gauss-Legendre on |x'|).
   virtual double length() const;
   virtual BBox bbox() const;
+  /// bbox(), computed once (the geometry is immutable).
+  const BBox& cached_bbox() const;
 
   /// An OpenCASCADE curve for display, export and topological algorithms.
   /// Exact where OCCT can represent the curve, else an approximation.
@@ -68,6 +71,10 @@ class CurveGeometry {
 
   /// Appends an exact, canonical description (for the state hash).
   virtual void append_canonical(std::string& out) const;
+
+ private:
+  mutable std::once_flag bbox_once_;
+  mutable BBox bbox_;
 
  protected:
   /// Number of samples per unit of parameter range used by the default search.
