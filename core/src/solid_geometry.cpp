@@ -8,6 +8,7 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
+#include <Geom_Surface.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
@@ -30,7 +31,16 @@ SolidGeometry::SolidGeometry(TopoDS_Shape shape) : shape_(std::move(shape)) {
     const TopoDS_Face& f = TopoDS::Face(ex.Current());
     ParameterBounds b;
     BRepTools::UVBounds(f, b.u0, b.u1, b.v0, b.v1);
-    faces_.push_back(std::make_shared<OcctSurface>(BRep_Tool::Surface(f), b));
+    opencascade::handle<Geom_Surface> surface = BRep_Tool::Surface(f);
+    if (f.Orientation() == TopAbs_REVERSED) {
+      // Reverse u so that x_u x x_v is the outward normal of the solid.
+      opencascade::handle<Geom_Surface> reversed = surface->UReversed();
+      const double u0 = surface->UReversedParameter(b.u1), u1 = surface->UReversedParameter(b.u0);
+      b.u0 = u0;
+      b.u1 = u1;
+      surface = reversed;
+    }
+    faces_.push_back(std::make_shared<OcctSurface>(surface, b));
   }
   Bnd_Box box;
   BRepBndLib::AddOptimal(shape_, box, false, false);

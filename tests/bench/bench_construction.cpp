@@ -9,6 +9,7 @@
 // Run: build/bin/c3d_bench --benchmark_min_time=0.2   (docs/benchmarks.md)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <stdexcept>
@@ -295,16 +296,28 @@ struct MoveScene {
 };
 
 /// Move of X, alternating between the two targets, every move recorded in
-/// the undo history (as in an interactive session). The heap is trimmed
-/// (malloc_trim) before timing, so every run starts from the same allocator
-/// state: the history's growth must take fresh pages, and the figure does not
-/// depend on what earlier benchmarks left free.
-void BM_Move(benchmark::State& state) {
+/// the undo history (as in an interactive session).
+///   cold: the heap is trimmed (malloc_trim) before timing, so every run
+///     starts from the same allocator state and the history's growth must
+///     take fresh pages from the system, as a long session does;
+///   warm: the same number of moves is first made untimed and the scene
+///     rebuilt, with glibc told to keep freed memory, so the timed moves find
+///     their memory already paged in: the kernel's own work, no page faults.
+void move_benchmark(benchmark::State& state, bool warm) {
   const int n = static_cast<int>(state.range(0));
   const int dependents = static_cast<int>(state.range(1));
   MoveScene scene(n, dependents);
-  malloc_trim(0);
   const std::size_t per_move = static_cast<std::size_t>(dependents) + 1;
+  std::optional<KeepHeap> keep;
+  if (warm) {
+    keep.emplace();
+    const std::size_t planned = std::min<std::size_t>(
+        static_cast<std::size_t>(state.max_iterations), kMaxRetainedRecomputations / per_move + 2);
+    for (std::size_t k = 0; k < planned; ++k) scene.c->apply(scene.moves[k & 1]);
+    scene.rebuild();  // frees that history; the heap keeps its pages
+  } else {
+    malloc_trim(0);
+  }
   std::size_t retained = 0;
   std::size_t k = 0;
   long faults = -minor_faults();  // page faults inside the timed moves only
@@ -316,7 +329,7 @@ void BM_Move(benchmark::State& state) {
       state.PauseTiming();
       faults += minor_faults();
       scene.rebuild();
-      malloc_trim(0);
+      if (!warm) malloc_trim(0);
       retained = 0;
       faults -= minor_faults();
       state.ResumeTiming();
@@ -331,6 +344,8 @@ void BM_Move(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(faults), benchmark::Counter::kAvgIterations);
   state.SetItemsProcessed(state.iterations());
 }
+void BM_Move(benchmark::State& state) { move_benchmark(state, false); }
+void BM_MoveWarmHeap(benchmark::State& state) { move_benchmark(state, true); }
 
 /// A move followed by its undo, per iteration: the next move drops the redo
 /// branch and reuses its memory, so the heap does not grow and no page is
@@ -364,6 +379,7 @@ void move_args(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMicrosecond);
 }
 BENCHMARK(BM_Move)->Apply(move_args);
+BENCHMARK(BM_MoveWarmHeap)->Apply(move_args);
 BENCHMARK(BM_MoveUndo)->Apply(move_args);
 
 // ---------------------------------------------------------------------------

@@ -15,6 +15,18 @@ namespace {
 
 using test::Scene;
 
+/// "P3", "N2_5": an id of a numbered object (built by appending, which also
+/// keeps GCC 12's -Wrestrict false positive on "literal" + string away).
+std::string name(const char* prefix, int i, const char* sep = nullptr, int j = 0) {
+  std::string s(prefix);
+  s += std::to_string(i);
+  if (sep) {
+    s += sep;
+    s += std::to_string(j);
+  }
+  return s;
+}
+
 std::string pt(const std::string& id, const Vec3& v) {
   nlohmann::json j = {{"op", "point"}, {"id", id}};
   j["at"] = nlohmann::json::array({v.x(), v.y(), v.z()});
@@ -397,10 +409,38 @@ TEST(Set, RadiusReplacesTheThroughPointAlternative) {
   EXPECT_NEAR(s.num("z", "volume"), M_PI * 0.25 * 7, 1e-9);  // still on its axis
 }
 
+TEST(Set, UndoOfSetRestoresTheDependencyOnTheDroppedInput) {
+  Scene s(pt("C", {0, 0, 0}) + pt("P", {0, 0, 2}) +
+          R"({"op":"sphere","id":"s","center":"C","point":"P"})" "\n"
+          R"({"op":"volume","id":"v","of":"s"})");
+  s.apply(R"({"op":"set","id":"s","radius":5})");
+  s.apply(R"({"op":"undo"})");
+  s.apply(move_cmd("P", {0, 3, 0}));  // the sphere follows P again
+  EXPECT_EQ(s.num("s", "radius"), 3.0);
+  EXPECT_NEAR(s.value("v"), 4.0 / 3.0 * M_PI * 27, 1e-12);
+  s.apply(R"({"op":"undo"})");  // the move
+  EXPECT_EQ(s.num("s", "radius"), 2.0);
+  s.apply(R"({"op":"redo"})");
+  EXPECT_EQ(s.num("s", "radius"), 3.0);
+  // Redo of the set: independent of P again; deleting P keeps the sphere.
+  Scene t(pt("C", {0, 0, 0}) + pt("P", {0, 0, 2}) +
+          R"({"op":"sphere","id":"s","center":"C","point":"P"})");
+  t.apply(R"({"op":"set","id":"s","radius":5})");
+  t.apply(R"({"op":"undo"})");
+  t.apply(R"({"op":"redo"})");
+  t.apply(R"({"op":"delete","id":"P"})");
+  ASSERT_TRUE(t.c.find("s"));
+  EXPECT_EQ(t.num("s", "radius"), 5.0);
+  t.apply(R"({"op":"undo"})");  // P back
+  t.apply(R"({"op":"undo"})");  // the set undone: s depends on P once more
+  t.apply(R"({"op":"delete","id":"P"})");
+  EXPECT_FALSE(t.c.find("s"));
+}
+
 TEST(Set, DegreeOfABSpline) {
   const std::vector<Vec3> p = {{0, 0, 0}, {1, 2, 0}, {2, -1, 1}, {3, 1, 2}, {4, 0, 0}};
   std::string scene;
-  for (int i = 0; i < 5; ++i) scene += pt("P" + std::to_string(i), p[i]);
+  for (int i = 0; i < 5; ++i) scene += pt(name("P", i), p[i]);
   scene += R"({"op":"bspline","id":"c","control":["P0","P1","P2","P3","P4"]})" "\n";
   scene += R"({"op":"distance","id":"d","of":["P2","c"]})";
   Scene s(scene);

@@ -18,6 +18,18 @@ using test::Scene;
 using test::to_vec;
 constexpr double kPi = std::numbers::pi;
 
+/// "P3", "N2_5": an id of a numbered object (built by appending, which also
+/// keeps GCC 12's -Wrestrict false positive on "literal" + string away).
+std::string name(const char* prefix, int i, const char* sep = nullptr, int j = 0) {
+  std::string s(prefix);
+  s += std::to_string(i);
+  if (sep) {
+    s += sep;
+    s += std::to_string(j);
+  }
+  return s;
+}
+
 /// A point command with coordinates printed to round-trip.
 std::string pt(const std::string& id, const Vec3& v) {
   nlohmann::json j = {{"op", "point"}, {"id", id}};
@@ -419,7 +431,7 @@ TEST(PointOnProjection, OntoANurbsSurfaceIsTheNearestPoint) {
   for (int i = 0; i < 4; ++i) {
     rows += i ? ",[" : "[";
     for (int j = 0; j < 4; ++j) {
-      const std::string id = "S" + std::to_string(i) + std::to_string(j);
+      const std::string id = name("S", i, "", j);
       scene += pt(id, {double(i), double(j), (i == 1 || i == 2) && (j == 1 || j == 2) ? 1.5 : 0.0});
       rows += (j ? ",\"" : "\"") + id + "\"";
     }
@@ -567,7 +579,7 @@ TEST(ElementaryCommonTangent, AllFourTangentsOfSeparateCirclesTouchBoth) {
   Scene s(tc.scene(tangents()));
   std::vector<std::pair<Vec3, Vec3>> lines;
   for (int i = 0; i < 4; ++i) {
-    const std::string id = "t" + std::to_string(i);
+    const std::string id = name("t", i);
     ASSERT_TRUE(s.defined(id)) << s.reason(id);
     const Vec3 p = s.point(id), d = s.vec(id, "direction");
     EXPECT_NEAR(d.norm(), 1.0, 1e-14);
@@ -596,7 +608,7 @@ TEST(ElementaryCommonTangent, NestedCirclesHaveNoCommonTangent) {
   const TwoCircles tc{Vec3(0, 0, 0), 0.5 * kU, 3.0, 1.0};
   Scene s(tc.scene(tangents()));
   for (int i = 0; i < 4; ++i) {
-    const std::string id = "t" + std::to_string(i);
+    const std::string id = name("t", i);
     EXPECT_FALSE(s.defined(id)) << id;
     EXPECT_EQ(s.json(id)["kind"], "line");
     EXPECT_FALSE(s.reason(id).empty());
@@ -678,7 +690,7 @@ TEST(ElementaryInterpolate, InterpolatedCurvePassesThroughItsPoints) {
   const std::vector<Vec3> p = {{0, 0, 0}, {1, 2, 0.5}, {2, 1.5, 1}, {3, -1, 0}, {4, 0, 2}, {6, 1, 1}};
   std::string scene, ids;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    scene += pt("P" + std::to_string(i), p[i]);
+    scene += pt(name("P", i), p[i]);
     ids += (i ? ",\"P" : "\"P") + std::to_string(i) + "\"";
   }
   scene += R"({"op":"interpolate","id":"c","through":[)" + ids + "]}\n";
@@ -690,7 +702,7 @@ TEST(ElementaryInterpolate, InterpolatedCurvePassesThroughItsPoints) {
   EXPECT_VEC_NEAR(s.vec("c", "end"), p.back(), 1e-12);
   const CurvePtr curve = as_curve(s.value_of("c"));
   for (std::size_t i = 0; i < p.size(); ++i) {
-    EXPECT_LT(s.value("d" + std::to_string(i)), 1e-9) << i;
+    EXPECT_LT(s.value(name("d", i)), 1e-9) << i;
     EXPECT_LT((curve->point(curve->nearest_parameter(p[i])) - p[i]).norm(), 1e-9) << i;
   }
 }
@@ -709,8 +721,8 @@ std::string quarter_cylinder(const std::string& id, const std::string& weights) 
   const Vec3 arc[3] = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 2; ++j)
-      s += pt(id + "_" + std::to_string(i) + std::to_string(j), arc[i] + Vec3(0, 0, j));
-  auto n = [&](int i, int j) { return "\"" + id + "_" + std::to_string(i) + std::to_string(j) + "\""; };
+      s += pt(id + name("_", i, "", j), arc[i] + Vec3(0, 0, j));
+  auto n = [&](int i, int j) { return "\"" + id + name("_", i, "", j) + "\""; };
   s += R"({"op":"nurbs_surface","id":")" + id + R"(","degree_u":2,"degree_v":1,"control":[[)" +
        n(0, 0) + "," + n(0, 1) + "],[" + n(1, 0) + "," + n(1, 1) + "],[" + n(2, 0) + "," +
        n(2, 1) + "]]" + (weights.empty() ? "" : R"(,"weights":)" + weights) + "}\n";
@@ -759,7 +771,7 @@ TEST(ElementaryNurbs, EightByEightNetWorks) {
   for (int i = 0; i < 8; ++i) {
     rows += i ? ",[" : "[";
     for (int j = 0; j < 8; ++j) {
-      const std::string id = "N" + std::to_string(i) + "_" + std::to_string(j);
+      const std::string id = name("N", i, "_", j);
       scene += pt(id, {0.5 * i, 0.4 * j, 0.3 * std::sin(i) * std::cos(j)});
       rows += (j ? ",\"" : "\"") + id + "\"";
     }
@@ -800,7 +812,7 @@ TEST(ElementaryInterpolate, InterpolatedSurfacePassesThroughItsGrid) {
       const double x = i, y = 0.8 * j;
       const Vec3 p(x, y, 0.3 * x * x - 0.2 * x * y + 0.1 * y);
       points.push_back(p);
-      const std::string id = "G" + std::to_string(i) + "_" + std::to_string(j);
+      const std::string id = name("G", i, "_", j);
       scene += pt(id, p);
       rows += (j ? ",\"" : "\"") + id + "\"";
     }

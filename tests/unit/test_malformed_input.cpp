@@ -311,7 +311,7 @@ TEST(MalformedInput, CommentsAndBlankLinesAreSkippedAndCounted) {
 TEST(MalformedInput, UsageErrorsExitWithTwo) {
   TempDir dir;
   const std::string scene = dir.write("ok.jsonl", kPrefix);
-  for (const std::string args :
+  for (const std::string& args :
        {std::string(""), std::string("eval"), std::string("frobnicate"),
         "eval --bogus " + test::shell_quote(scene), "eval --hash --summary " + test::shell_quote(scene),
         "eval " + test::shell_quote(scene) + " extra_argument"}) {
