@@ -125,11 +125,13 @@ void Construction::set_slot(int slot, const Slot& value) {
       auto& d = dependents_[in];
       d.insert(std::lower_bound(d.begin(), d.end(), slot), slot);
     }
-  if (was_live) {
+  // A live object keeping its id (a move, a set) leaves the id map alone.
+  const bool same_id = was_live && live && old.definition->id == value.definition->id;
+  if (was_live && !same_id) {
     live_ids_.erase(old.definition->id);
     --live_count_;
   }
-  if (live) {
+  if (live && !same_id) {
     live_ids_[value.definition->id] = slot;
     slot_ids_[slot] = value.definition->id;
     ++live_count_;

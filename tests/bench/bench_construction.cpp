@@ -1,16 +1,24 @@
 // Benchmarks of the construction kernel (c3d::Construction):
-//   * full evaluation: a scene of N objects built from scratch, command by command;
-//   * move of a free point with 1 and with 50 dependents inside scenes of N
-//     objects whose other objects do not depend on the moved point;
-//   * state_hash() of a 1,000-object scene.
+//   * BM_FullEvaluation[WarmHeap|FromText]: a scene of N = 10 .. 10,000
+//     elementary objects built from scratch, command by command;
+//   * BM_Move[WarmHeap]: move of a free point with 1 and with 50 dependents
+//     inside scenes of N objects whose other objects do not depend on it,
+//     alternating between two targets (every move recomputes);
+//     BM_MoveUndo: the same move followed by its undo;
+//   * BM_StateHash, BM_CanonicalSerialization: a 1,000-object scene.
 // Scenes are generated deterministically (fixed arithmetic sequences, no
-// randomness), so every run measures the same constructions.
+// randomness), so every run measures the same constructions. "cold" variants
+// start from a trimmed heap and count the page faults the growing undo
+// history costs; "WarmHeap" variants reuse already mapped pages (the
+// kernel's own work). Results and analysis: docs/benchmarks.md.
 //
-// Run: build/bin/c3d_bench --benchmark_min_time=0.2   (docs/benchmarks.md)
+// Run: build/bin/c3d_bench --benchmark_filter='BM_(FullEvaluation|Move|StateHash|CanonicalSerialization)'
+//        --benchmark_min_time=0.2 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -160,26 +168,31 @@ void check_all_defined(const c3d::Construction& c) {
 // Full evaluation
 // ---------------------------------------------------------------------------
 
-/// Keeps glibc from giving freed memory back to the system while alive (so a
-/// rebuild reuses the pages of the previous one), then restores the default
-/// thresholds.
-struct KeepHeap {
-  KeepHeap() {
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+/// Keeps the memory freed below it in the process while alive. glibc gives
+/// freed memory back to the system only from the top of the heap; this
+/// block, taken from the top (it is larger than any free chunk the scenes
+/// leave, yet below the mmap threshold), pins everything beneath it, so a
+/// rebuild or a later move reuses pages that are already mapped. Unlike
+/// mallopt(), it changes no allocator setting for later benchmarks.
+class HeapPin {
+ public:
+  HeapPin() : block_(static_cast<char*>(std::malloc(kSize))) {
+    if (block_) block_[0] = 1;
   }
-  ~KeepHeap() {
-    mallopt(M_TRIM_THRESHOLD, 128 * 1024);
-    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
-    malloc_trim(0);
-  }
+  ~HeapPin() { std::free(block_); }
+  HeapPin(const HeapPin&) = delete;
+  HeapPin& operator=(const HeapPin&) = delete;
+
+ private:
+  static constexpr std::size_t kSize = 96 * 1024;
+  char* block_;
 };
 
 /// Builds the scene from scratch, command after command, into a new
 /// Construction; the teardown is not timed. cold: the heap is trimmed
 /// before every build, so it must take fresh pages from the system as a new
 /// `c3d eval` process does; warm: the pages of the previous build are reused
-/// (the kernel's own work).
+/// (HeapPin): the kernel's own work.
 void full_evaluation(benchmark::State& state, bool cold) {
   const int n = static_cast<int>(state.range(0));
   const std::vector<json> commands = background_scene(n);
@@ -189,12 +202,16 @@ void full_evaluation(benchmark::State& state, bool cold) {
     check_all_defined(c);
     if (c.size() != static_cast<std::size_t>(n)) throw std::logic_error("scene size");
   }
-  std::optional<KeepHeap> keep;
-  if (cold)
-    malloc_trim(0);
-  else
-    keep.emplace();
   std::optional<c3d::Construction> c;
+  std::optional<HeapPin> pin;
+  if (cold) {
+    malloc_trim(0);
+  } else {  // one untimed build maps the pages every later build reuses
+    c.emplace();
+    build(*c, commands);
+    pin.emplace();
+    c.reset();
+  }
   long faults = -minor_faults();  // inside the timed builds only
   for (auto _ : state) {
     c.emplace();
@@ -301,20 +318,21 @@ struct MoveScene {
 ///     starts from the same allocator state and the history's growth must
 ///     take fresh pages from the system, as a long session does;
 ///   warm: the same number of moves is first made untimed and the scene
-///     rebuilt, with glibc told to keep freed memory, so the timed moves find
-///     their memory already paged in: the kernel's own work, no page faults.
+///     rebuilt, its freed history pinned in the heap (HeapPin), so the timed
+///     moves find their memory already paged in: the kernel's own work
+///     without page faults.
 void move_benchmark(benchmark::State& state, bool warm) {
   const int n = static_cast<int>(state.range(0));
   const int dependents = static_cast<int>(state.range(1));
   MoveScene scene(n, dependents);
   const std::size_t per_move = static_cast<std::size_t>(dependents) + 1;
-  std::optional<KeepHeap> keep;
+  std::optional<HeapPin> pin;
   if (warm) {
-    keep.emplace();
     const std::size_t planned = std::min<std::size_t>(
         static_cast<std::size_t>(state.max_iterations), kMaxRetainedRecomputations / per_move + 2);
     for (std::size_t k = 0; k < planned; ++k) scene.c->apply(scene.moves[k & 1]);
-    scene.rebuild();  // frees that history; the heap keeps its pages
+    pin.emplace();
+    scene.rebuild();  // frees that history below the pin; the heap keeps its pages
   } else {
     malloc_trim(0);
   }
@@ -367,7 +385,7 @@ void BM_MoveUndo(benchmark::State& state) {
   faults += minor_faults();
   state.counters["objects"] = static_cast<double>(scene.c->size());
   state.counters["dependents"] = dependents;
-  state.counters["faults_per_move"] =
+  state.counters["faults_per_iteration"] =
       benchmark::Counter(static_cast<double>(faults), benchmark::Counter::kAvgIterations);
   state.SetItemsProcessed(state.iterations());
 }

@@ -65,7 +65,7 @@ class Construction {
     std::vector<SlotChange> changes;
     int64_t auto_id_before, auto_id_after;
   };
-  class Parser;
+  friend class ConstructionSnapshot;  // checkpoints: construction_snapshot.cpp
 
   CommandOutcome create(const nlohmann::json& command, const OperationSpec& op);
   CommandOutcome move(const nlohmann::json& command);
