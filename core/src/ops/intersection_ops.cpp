@@ -23,6 +23,7 @@
 #include "ops/analytic_intersections.h"
 #include "ops/field_specs.h"
 #include "ops/geometry_checks.h"
+#include "ops/intersection_parts.h"
 #include "ops/register_ops.h"
 #include "ops/value_shape.h"
 
@@ -194,7 +195,7 @@ std::vector<Value> intersect_curves(const Value& a, const Value& b) {
 bool is_surface_like(const Value& v) { return kSurfaceKinds.contains(kind_of(v)); }
 bool is_curve_like(const Value& v) { return kCurveKinds.contains(kind_of(v)); }
 
-std::vector<Value> all_parts(const Value& a, const Value& b) {
+std::vector<Value> all_parts_unsorted(const Value& a, const Value& b) {
   if (auto parts = intersect_analytic(a, b)) return *parts;
   if (is_surface_like(a) && is_surface_like(b)) return intersect_surfaces(a, b);
   if (is_curve_like(a) && is_surface_like(b)) return intersect_curve_surface(a, b);
@@ -204,11 +205,20 @@ std::vector<Value> all_parts(const Value& a, const Value& b) {
                   std::string(kind_name(kind_of(b))) + " cannot be intersected");
 }
 
+}  // namespace
+
+std::vector<Value> intersection_parts(const Value& a, const Value& b) {
+  std::vector<Value> parts = all_parts_unsorted(a, b);
+  sort_parts(parts);
+  return parts;
+}
+
+namespace {
+
 Value build_intersect(const BuildInputs& in) {
   const auto objs = in.refs("of");
-  std::vector<Value> parts = all_parts(*objs[0], *objs[1]);
+  std::vector<Value> parts = intersection_parts(*objs[0], *objs[1]);
   if (parts.empty()) throw Undefined("the two objects do not meet");
-  sort_parts(parts);
   if (const Value* prev = in.previous()) {
     // Follow the branch: the part nearest to where this object was.
     const Vec3 q = representative(*prev);

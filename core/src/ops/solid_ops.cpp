@@ -24,6 +24,7 @@
 #include "geometry/occt_surface.h"
 #include "ops/field_specs.h"
 #include "ops/geometry_checks.h"
+#include "ops/intersection_parts.h"
 #include "ops/register_ops.h"
 
 namespace c3d::ops {
@@ -40,14 +41,18 @@ Value boolean(const BuildInputs& in, const char* what) {
   return SolidValue{std::make_shared<SolidGeometry>(op.Shape())};
 }
 
-/// The slice of a surface is its intersection curve with the plane (use
-/// `intersect` for the exact, point-by-point evaluated one); the slice of a
-/// solid is the planar cross-section face.
+/// The slice of a curve-bearing surface is its (exact) intersection curve with
+/// the plane — the first part in intersect's order; the slice of a solid is
+/// the planar cross-section face.
 Value build_slice(const BuildInputs& in) {
   const Value& object = in.ref("object");
   const auto& plane = in.ref_as<PlaneValue>("plane");
   const auto* solid = std::get_if<SolidValue>(&object);
-  if (!solid) throw Undefined("slice takes a solid; intersect a surface with the plane instead");
+  if (!solid) {
+    const std::vector<Value> parts = intersection_parts(object, in.ref("plane"));
+    if (parts.empty()) throw Undefined("the plane does not cut the surface");
+    return parts.front();
+  }
   BRepAlgoAPI_Section section(solid->solid->shape(),
                               gp_Pln(to_gp_pnt(plane.point), to_gp_dir(plane.normal)), false);
   section.Build();
@@ -125,8 +130,11 @@ void register_solid_ops(OperationRegistry& r) {
          .build = [](const BuildInputs& in) { return boolean<BRepAlgoAPI_Common>(in, "intersection"); },
          .help = "Common part of two solids."});
   r.add({.name = "slice", .menu = Menu::Intersect, .result = Kind::Surface,
-         .fields = {ref("object", solid, "a solid"), ref("plane", kPlane)},
-         .build = build_slice, .help = "Cross-section of a solid by a plane."});
+         .fields = {ref("object", KindSet{Kind::Surface, Kind::Sphere, Kind::Solid},
+                        "a surface or a solid"),
+                    ref("plane", kPlane)},
+         .build = build_slice,
+         .help = "Cut by a plane: the curve of a surface, the cross-section face of a solid."});
   FieldSpec onto = make_field("onto", FieldType::RefOrName, kPlane);
   onto.choices = {"xy", "xz", "yz"};
   onto.help = "\"xy\", \"xz\", \"yz\" or a plane";
