@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "c3d/core/errors.h"
 #include "canonical.h"
 
 namespace c3d {
@@ -119,6 +120,18 @@ BBox CurveGeometry::bbox() const {
 const BBox& CurveGeometry::cached_bbox() const {
   std::call_once(bbox_once_, [this] { bbox_ = bbox(); });
   return bbox_;
+}
+
+double CurveGeometry::cached_length() const {
+  std::call_once(length_once_, [this] {
+    try {
+      length_ = length();
+    } catch (const Undefined& e) {
+      length_error_ = e.what();
+    }
+  });
+  if (!length_error_.empty()) throw Undefined(length_error_);
+  return length_;
 }
 
 void CurveGeometry::append_canonical(std::string& out) const {

@@ -35,7 +35,7 @@ void value_to_json(const Value& value, nlohmann::ordered_json& o) {
             o["from"] = vec(x.segment->first);
             o["to"] = vec(x.segment->second);
           }
-          o["bbox"] = bbox_json(as_curve(value)->bbox());
+          o["bbox"] = bbox_json(as_curve(value)->cached_bbox());
         } else if constexpr (std::is_same_v<T, PlaneValue>) {
           o["point"] = vec(x.point);
           o["normal"] = vec(x.normal);
@@ -44,14 +44,14 @@ void value_to_json(const Value& value, nlohmann::ordered_json& o) {
           o["center"] = vec(x.center);
           o["normal"] = vec(x.normal);
           o["radius"] = x.radius;
-          o["bbox"] = bbox_json(as_curve(value)->bbox());
+          o["bbox"] = bbox_json(as_curve(value)->cached_bbox());
         } else if constexpr (std::is_same_v<T, EllipseValue>) {
           o["center"] = vec(x.center);
           o["normal"] = vec(x.normal);
           o["major_direction"] = vec(x.major_direction);
           o["major_radius"] = x.major_radius;
           o["minor_radius"] = x.minor_radius;
-          o["bbox"] = bbox_json(as_curve(value)->bbox());
+          o["bbox"] = bbox_json(as_curve(value)->cached_bbox());
         } else if constexpr (std::is_same_v<T, SphereValue>) {
           o["center"] = vec(x.center);
           o["radius"] = x.radius;
@@ -79,21 +79,21 @@ void value_to_json(const Value& value, nlohmann::ordered_json& o) {
         } else if constexpr (std::is_same_v<T, CurveValue>) {
           const auto& c = *x.curve;
           try {
-            o["length"] = c.length();
+            o["length"] = c.cached_length();
           } catch (const Undefined&) {
             o["length"] = nullptr;  // an implicit curve that could not be followed everywhere
           }
           o["start"] = vec(c.point(c.first_parameter()));
           o["end"] = vec(c.point(c.last_parameter()));
           o["closed"] = c.is_closed();
-          o["bbox"] = bbox_json(c.bbox());
+          o["bbox"] = bbox_json(c.cached_bbox());
         } else if constexpr (std::is_same_v<T, SurfaceValue>) {
           try {
-            o["area"] = x.surface->area();
+            o["area"] = x.surface->cached_area();
           } catch (const Undefined&) {
             o["area"] = nullptr;
           }
-          o["bbox"] = bbox_json(x.surface->bbox());
+          o["bbox"] = bbox_json(x.surface->cached_bbox());
         } else if constexpr (std::is_same_v<T, SolidValue>) {
           o["volume"] = x.solid->volume();
           o["area"] = x.solid->area();

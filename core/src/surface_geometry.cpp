@@ -126,6 +126,24 @@ BBox SurfaceGeometry::bbox() const {
   return b;
 }
 
+double SurfaceGeometry::cached_area() const {
+  std::call_once(area_once_, [this] {
+    try {
+      area_ = area();
+    } catch (const Undefined& e) {
+      area_undefined_ = true;
+      area_reason_ = e.what();
+    }
+  });
+  if (area_undefined_) throw Undefined(area_reason_);
+  return area_;
+}
+
+const BBox& SurfaceGeometry::cached_bbox() const {
+  std::call_once(bbox_once_, [this] { bbox_ = bbox(); });
+  return bbox_;
+}
+
 TopoDS_Shape SurfaceGeometry::to_face() const {
   const ParameterBounds b = bounds();
   BRepBuilderAPI_MakeFace mk(to_occt(), b.u0, b.u1, b.v0, b.v1, 1e-7);

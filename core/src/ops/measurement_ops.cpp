@@ -100,13 +100,13 @@ Value build_length(const BuildInputs& in) {
     if (!l->segment) throw Undefined("the line is infinite, so it has no length");
     return ScalarValue{(l->segment->second - l->segment->first).norm()};
   }
-  return ScalarValue{as_curve(v)->length()};
+  return ScalarValue{as_curve(v)->cached_length()};
 }
 
 Value build_area(const BuildInputs& in) {
   const Value& v = in.ref("of");
   if (auto* s = std::get_if<SolidValue>(&v)) return ScalarValue{s->solid->area()};
-  return ScalarValue{as_surface(v)->area()};
+  return ScalarValue{as_surface(v)->cached_area()};
 }
 
 Value build_volume(const BuildInputs& in) {

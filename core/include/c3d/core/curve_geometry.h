@@ -62,8 +62,9 @@ class CurveGeometry {
   /// Arc length over the whole range (closed form or Gauss-Legendre on |x'|).
   virtual double length() const;
   virtual BBox bbox() const;
-  /// bbox(), computed once (the geometry is immutable).
+  /// bbox() and length(), computed once (the geometry is immutable).
   const BBox& cached_bbox() const;
+  double cached_length() const;
 
   /// An OpenCASCADE curve for display, export and topological algorithms.
   /// Exact where OCCT can represent the curve, else an approximation.
@@ -73,8 +74,10 @@ class CurveGeometry {
   virtual void append_canonical(std::string& out) const;
 
  private:
-  mutable std::once_flag bbox_once_;
+  mutable std::once_flag bbox_once_, length_once_;
   mutable BBox bbox_;
+  mutable double length_ = 0;
+  mutable std::string length_error_;
 
  protected:
   /// Number of samples per unit of parameter range used by the default search.

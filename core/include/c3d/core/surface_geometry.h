@@ -4,6 +4,7 @@
 // implement it, so that surface curvatures and intersection curves see one
 // interface.
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <Standard_Handle.hxx>
@@ -48,6 +49,10 @@ class SurfaceGeometry {
   /// Area by Gauss-Legendre quadrature of |x_u x x_v| on exact derivatives.
   virtual double area() const;
   virtual BBox bbox() const;
+  /// area() and bbox(), computed once (the geometry is immutable). An
+  /// unbounded surface's cached_area() throws Undefined like area().
+  double cached_area() const;
+  const BBox& cached_bbox() const;
 
   /// An OpenCASCADE surface (exact where OCCT has it, else an approximation)
   /// and a face trimmed to the bounds, for display, intersection seeding,
@@ -56,6 +61,13 @@ class SurfaceGeometry {
   virtual TopoDS_Shape to_face() const;
 
   virtual void append_canonical(std::string& out) const;
+
+ private:
+  mutable std::once_flag area_once_, bbox_once_;
+  mutable double area_ = 0;
+  mutable bool area_undefined_ = false;
+  mutable std::string area_reason_;
+  mutable BBox bbox_;
 
  protected:
   virtual int search_samples() const { return 24; }
