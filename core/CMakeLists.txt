@@ -6,7 +6,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 
-file(GLOB C3D_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/geometry/*.cpp src/ops/*.cpp)
+file(GLOB C3D_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/geometry/*.cpp src/ops/*.cpp src/journal/*.cpp)
 c3d_add_library(core SOURCES ${C3D_CORE_SOURCES})
 target_include_directories(c3d_core SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(c3d_core

@@ -248,8 +248,30 @@ void Construction::redefine(int root, std::shared_ptr<const Definition> def, His
   entry.changes = std::move(changes);
 }
 
+bool Construction::merge_into_drag(HistoryEntry& entry) {
+  if (entry.drag.empty() || cursor_ == 0 || cursor_ != history_.size()) return false;
+  HistoryEntry& last = history_.back();
+  if (last.drag != entry.drag || last.root != entry.root) return false;
+  // Keep the state before the drag and the newest state after it, per slot.
+  for (SlotChange& c : entry.changes) {
+    auto it = std::find_if(last.changes.begin(), last.changes.end(),
+                           [&](const SlotChange& x) { return x.slot == c.slot; });
+    if (it != last.changes.end()) it->after = std::move(c.after);
+    else last.changes.push_back(std::move(c));
+  }
+  std::sort(last.changes.begin(), last.changes.end(),
+            [](const SlotChange& a, const SlotChange& b) { return a.slot < b.slot; });
+  return true;
+}
+
 CommandOutcome Construction::move(const nlohmann::json& command) {
-  reject_unknown_keys(command, {"op", "id", "to", "user"}, "move");
+  reject_unknown_keys(command, {"op", "id", "to", "user", "drag"}, "move");
+  std::string drag;
+  if (auto it = command.find("drag"); it != command.end()) {
+    if (!it->is_string() || it->get<std::string>().empty() || it->get<std::string>().size() > 64)
+      throw CommandError("field 'drag': expected a non-empty string of at most 64 characters");
+    drag = it->get<std::string>();
+  }
   const int slot = slot_of(command, "move");
   const Definition& def = *slots_[slot].definition;
   if (!def.op->move)
@@ -275,9 +297,9 @@ CommandOutcome Construction::move(const nlohmann::json& command) {
   } catch (const Undefined& e) {
     throw CommandError("'" + def.id + "' cannot be moved now: " + e.what());
   }
-  HistoryEntry entry{{}, auto_id_, auto_id_};
+  HistoryEntry entry{{}, auto_id_, auto_id_, drag, slot};
   redefine(slot, next, entry);
-  commit(std::move(entry));
+  if (!merge_into_drag(entry)) commit(std::move(entry));
   return {def.id, {def.id}};
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRep_Builder.hxx>
 #include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <Geom_BSplineSurface.hxx>
@@ -34,6 +35,24 @@ opencascade::handle<Geom_Surface> ApproximatedSurface::to_occt() const {
     occt_ = fit.Surface();
   });
   return occt_;
+}
+
+BBox ApproximatedSurface::bbox() const {
+  // Exact points on a fine grid (64 x 64 cells): exact on the sampled points,
+  // within the cells' second-order sag elsewhere.
+  const ParameterBounds b = bounds();
+  constexpr int n = 64;
+  BBox box;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      box.add(point(b.u0 + (b.u1 - b.u0) * i / n, b.v0 + (b.v1 - b.v0) * j / n));
+  return box;
+}
+
+TopoDS_Shape ApproximatedSurface::to_face() const {
+  BRepBuilderAPI_MakeFace mk(to_occt(), 1e-7);
+  if (!mk.IsDone()) throw Undefined("OpenCASCADE could not build a face of the sweep surface");
+  return mk.Face();
 }
 
 // ---- screw motion ----

@@ -15,7 +15,11 @@ namespace c3d {
 /// exact points (display, bbox, booleans only).
 class ApproximatedSurface : public SurfaceGeometry {
  public:
+  /// Its parameters run over [0, 1]^2, not over bounds().
   opencascade::handle<Geom_Surface> to_occt() const override;
+  /// From exact points (the interpolant would be read outside its domain).
+  BBox bbox() const override;
+  TopoDS_Shape to_face() const override;
 
  protected:
   virtual int approximation_rows() const { return 24; }

@@ -5,6 +5,7 @@
 #include <BRepAlgoAPI_Section.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRep_Builder.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
@@ -31,11 +32,17 @@ namespace c3d::ops {
 
 namespace {
 
+/// A solid or a (solid) ball.
+TopoDS_Shape solid_shape(const Value& v) {
+  if (auto* s = std::get_if<SphereValue>(&v))
+    return BRepPrimAPI_MakeSphere(to_gp_pnt(s->center), s->radius).Solid();
+  return std::get<SolidValue>(v).solid->shape();
+}
+
 template <class Algorithm>
 Value boolean(const BuildInputs& in, const char* what) {
   const auto objs = in.refs("of");
-  Algorithm op(std::get<SolidValue>(*objs[0]).solid->shape(),
-               std::get<SolidValue>(*objs[1]).solid->shape());
+  Algorithm op(solid_shape(*objs[0]), solid_shape(*objs[1]));
   op.Build();
   if (!op.IsDone()) throw Undefined(std::string("OpenCASCADE could not compute the ") + what);
   return SolidValue{std::make_shared<SolidGeometry>(op.Shape())};
@@ -117,16 +124,17 @@ Value build_project(const BuildInputs& in) {
 
 void register_solid_ops(OperationRegistry& r) {
   const KindSet solid{Kind::Solid};
+  const KindSet solids{Kind::Solid, Kind::Sphere};
   r.add({.name = "union", .menu = Menu::ThreeD, .result = Kind::Solid,
-         .fields = {ref_list("of", solid, 2, 2, "two solids")},
+         .fields = {ref_list("of", solids, 2, 2, "two solids (or spheres)")},
          .build = [](const BuildInputs& in) { return boolean<BRepAlgoAPI_Fuse>(in, "union"); },
          .help = "Union of two solids."});
   r.add({.name = "difference", .menu = Menu::ThreeD, .result = Kind::Solid,
-         .fields = {ref_list("of", solid, 2, 2, "a solid and the solid to remove")},
+         .fields = {ref_list("of", solids, 2, 2, "a solid and the solid to remove")},
          .build = [](const BuildInputs& in) { return boolean<BRepAlgoAPI_Cut>(in, "difference"); },
          .help = "The first solid minus the second."});
   r.add({.name = "intersection", .menu = Menu::ThreeD, .result = Kind::Solid,
-         .fields = {ref_list("of", solid, 2, 2, "two solids")},
+         .fields = {ref_list("of", solids, 2, 2, "two solids (or spheres)")},
          .build = [](const BuildInputs& in) { return boolean<BRepAlgoAPI_Common>(in, "intersection"); },
          .help = "Common part of two solids."});
   r.add({.name = "slice", .menu = Menu::Intersect, .result = Kind::Surface,

@@ -64,6 +64,8 @@ class Construction {
   struct HistoryEntry {
     std::vector<SlotChange> changes;
     int64_t auto_id_before, auto_id_after;
+    std::string drag;  // moves of one drag (same "drag" token, same object) merge
+    int root = -1;
   };
   friend class ConstructionSnapshot;  // checkpoints: construction_snapshot.cpp
 
@@ -83,6 +85,8 @@ class Construction {
   std::vector<int> dependents_closure(int root) const;
   void set_slot(int slot, const Slot& value);  // maintains ids and the dependents lists
   void commit(HistoryEntry entry);
+  /// Folds a move into the previous entry when both belong to the same drag.
+  bool merge_into_drag(HistoryEntry& entry);
   int slot_of(const nlohmann::json& command, const char* field) const;
 
   const OperationRegistry& registry_;

@@ -44,12 +44,14 @@ class ConstructionSnapshot {
 
   /// Replaces the whole state of `c` (which must use the registry the
   /// snapshot was taken with) with the snapshot's and checks that its state
-  /// hash equals the captured one. Throws SnapshotError and leaves `c` empty
+  /// hash equals the captured one (and `expected_hash`, if given: the hash a
+  /// journal recorded for the checkpoint). Throws SnapshotError and leaves `c` empty
   /// (as if new) if the bytes are not a snapshot or do not restore exactly.
   /// The returned handle rebuilds the history's remaining geometry: keep it
   /// while `c` may undo or redo, and call prepare() before every command, or
   /// materialize_all() once.
-  static ConstructionSnapshot restore(Construction& c, std::string_view bytes);
+  static ConstructionSnapshot restore(Construction& c, std::string_view bytes,
+                                      std::string_view expected_hash = {});
 
   ConstructionSnapshot(ConstructionSnapshot&&) noexcept;
   ConstructionSnapshot& operator=(ConstructionSnapshot&&) noexcept;

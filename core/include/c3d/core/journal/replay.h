@@ -110,6 +110,12 @@ class Replayer {
   const ReplayResult& advance();
   const ReplayResult& result() const { return result_; }
 
+  /// After a seek, curves, surfaces and solids that only undo or redo can
+  /// bring back are rebuilt when the replay reaches that undo or redo. To go on
+  /// using the construction with undo/redo after the replayer is gone, call
+  /// this first (it rebuilds them all; cost proportional to the history).
+  void materialize_history();
+
  private:
   /// Restores the checkpoint to start from (seek); sets result_.next_index.
   void start();
@@ -133,7 +139,8 @@ class Replayer {
   bool started_ = false;
 };
 
-/// Replays `reader` into `construction` to the end or the stop, ignoring time.
+/// Replays `reader` into `construction` to the end or the stop, ignoring time;
+/// the construction is then complete (materialize_history() done).
 ReplayResult replay(const JournalReader& reader, Construction& construction,
                     const ReplayOptions& options = {}, SampleSink samples = {});
 

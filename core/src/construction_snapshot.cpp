@@ -1,0 +1,676 @@
+#include "c3d/core/construction_snapshot.h"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "c3d/core/state_hash.h"
+#include "command_parser.h"
+
+namespace c3d {
+
+// The snapshot is one JSON object:
+//   {"format": "c3d-construction-snapshot", "version": 1, "hash": <state hash>,
+//    "slot_ids": [id of every slot, live or not], "auto_id": n, "cursor": n,
+//    "definitions": [{"id", "op", "fields": [field...], "attributes": [user, layer, visible, color]}],
+//    "evaluations": [{"kind", "reason"} | {"kind", "value": [...]} |
+//                    {"kind", "definition": d, "inputs": [e...], "previous": e|-1, "fingerprint"}],
+//    "slots": [[d, e] | null per slot],
+//    "history": [{"changes": [[slot, before d, before e, after d, after e]...],
+//                 "auto_id_before": n, "auto_id_after": n}]}
+// Indices refer to "definitions" and "evaluations"; -1 is none. Evaluations
+// are listed in the order the history created them, so the inputs and the
+// previous evaluation of a rebuilt one always come before it.
+
+using json = nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "c3d-construction-snapshot";
+constexpr const char* kPlaceholderReason = "not rebuilt from the checkpoint yet";
+
+[[noreturn]] void fail(const std::string& what) { throw SnapshotError("checkpoint: " + what); }
+
+// ---- decoding helpers (every access checked: snapshots come from files) ----
+
+const json& member(const json& j, const char* key) {
+  if (!j.is_object()) fail("expected an object holding '" + std::string(key) + "'");
+  auto it = j.find(key);
+  if (it == j.end()) fail("missing '" + std::string(key) + "'");
+  return *it;
+}
+const json& array_of(const json& j, std::size_t n = SIZE_MAX) {
+  if (!j.is_array() || (n != SIZE_MAX && j.size() != n))
+    fail(n == SIZE_MAX ? "expected an array" : "expected an array of " + std::to_string(n));
+  return j;
+}
+double number(const json& j) {
+  if (!j.is_number()) fail("expected a number");
+  return j.get<double>();
+}
+int64_t integer(const json& j) {
+  if (!j.is_number_integer()) fail("expected an integer");
+  return j.get<int64_t>();
+}
+const std::string& text(const json& j) {
+  if (!j.is_string()) fail("expected a string");
+  return j.get_ref<const std::string&>();
+}
+/// An index into a list of `size` (or -1 if `allow_none`).
+int index_in(const json& j, std::size_t size, bool allow_none = true) {
+  const int64_t i = integer(j);
+  if ((i == -1 && allow_none) || (i >= 0 && static_cast<uint64_t>(i) < size))
+    return static_cast<int>(i);
+  fail("index " + std::to_string(i) + " out of range");
+}
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+Vec3 vec3(const json& j) {
+  array_of(j, 3);
+  return Vec3(number(j[0]), number(j[1]), number(j[2]));
+}
+
+// ---- fields ----
+
+json encode_field(const FieldValue& f) {
+  return std::visit(
+      [](const auto& x) -> json {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::monostate>) return nullptr;
+        else if constexpr (std::is_same_v<T, Ref>) return json::array({"ref", x.slot});
+        else if constexpr (std::is_same_v<T, std::vector<Ref>>) {
+          json a = json::array();
+          for (Ref r : x) a.push_back(r.slot);
+          return json::array({"refs", a});
+        } else if constexpr (std::is_same_v<T, std::vector<std::vector<Ref>>>) {
+          json grid = json::array();
+          for (const auto& row : x) {
+            json a = json::array();
+            for (Ref r : row) a.push_back(r.slot);
+            grid.push_back(a);
+          }
+          return json::array({"ref_grid", grid});
+        } else if constexpr (std::is_same_v<T, Name>) return json::array({"name", x.text});
+        else if constexpr (std::is_same_v<T, Vec3>) return json::array({"vec3", vec(x)});
+        else if constexpr (std::is_same_v<T, Vec2>)
+          return json::array({"vec2", json::array({x.x(), x.y()})});
+        else if constexpr (std::is_same_v<T, double>) return json::array({"number", x});
+        else if constexpr (std::is_same_v<T, int64_t>) return json::array({"integer", x});
+        else if constexpr (std::is_same_v<T, bool>) return json::array({"bool", x});
+        else if constexpr (std::is_same_v<T, std::string>) return json::array({"text", x});
+        else return json::array({"number_grid", x});
+      },
+      f);
+}
+
+FieldValue decode_field(const json& j, const FieldSpec& spec, std::size_t slots) {
+  if (j.is_null()) return std::monostate{};
+  array_of(j, 2);
+  const std::string& tag = text(j[0]);
+  const json& v = j[1];
+  auto ref = [&](const json& r) { return Ref{index_in(r, slots, false)}; };
+  auto refs = [&](const json& a) {
+    std::vector<Ref> out;
+    for (const auto& r : array_of(a)) out.push_back(ref(r));
+    return out;
+  };
+  auto expect = [&](std::initializer_list<FieldType> types) {
+    if (std::find(types.begin(), types.end(), spec.type) == types.end())
+      fail("field '" + spec.name + "' holds a " + tag + " its operation does not take");
+  };
+  if (tag == "ref") return expect({FieldType::Ref, FieldType::RefOrName}), ref(v);
+  if (tag == "refs") return expect({FieldType::RefList}), refs(v);
+  if (tag == "ref_grid") {
+    expect({FieldType::RefGrid});
+    std::vector<std::vector<Ref>> grid;
+    for (const auto& row : array_of(v)) grid.push_back(refs(row));
+    return grid;
+  }
+  if (tag == "name") return expect({FieldType::RefOrName}), Name{text(v)};
+  if (tag == "vec3") return expect({FieldType::Vec3}), vec3(v);
+  if (tag == "vec2") {
+    expect({FieldType::Vec2});
+    array_of(v, 2);
+    return Vec2(number(v[0]), number(v[1]));
+  }
+  if (tag == "number") return expect({FieldType::Number}), number(v);
+  if (tag == "integer") return expect({FieldType::Integer}), integer(v);
+  if (tag == "bool") {
+    expect({FieldType::Bool});
+    if (!v.is_boolean()) fail("expected a boolean");
+    return v.get<bool>();
+  }
+  if (tag == "text") return expect({FieldType::Text}), text(v);
+  if (tag == "number_grid") {
+    expect({FieldType::NumberGrid});
+    std::vector<std::vector<double>> grid;
+    for (const auto& row : array_of(v)) {
+      grid.emplace_back();
+      for (const auto& x : array_of(row)) grid.back().push_back(number(x));
+    }
+    return grid;
+  }
+  fail("unknown field tag '" + tag + "'");
+}
+
+// ---- values without geometry objects, stored exactly ----
+
+std::optional<json> encode_plain(const Value& value) {
+  return std::visit(
+      [](const auto& x) -> std::optional<json> {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, PointValue>) return json::array({vec(x.point)});
+        else if constexpr (std::is_same_v<T, LineValue>) {
+          json a = json::array({vec(x.point), vec(x.direction)});
+          if (x.segment) {
+            a.push_back(vec(x.segment->first));
+            a.push_back(vec(x.segment->second));
+          }
+          return a;
+        } else if constexpr (std::is_same_v<T, PlaneValue>)
+          return json::array({vec(x.point), vec(x.normal)});
+        else if constexpr (std::is_same_v<T, CircleValue>)
+          return json::array({vec(x.center), vec(x.normal), vec(x.x_axis), x.radius});
+        else if constexpr (std::is_same_v<T, EllipseValue>)
+          return json::array({vec(x.center), vec(x.normal), vec(x.major_direction),
+                              x.major_radius, x.minor_radius});
+        else if constexpr (std::is_same_v<T, SphereValue>)
+          return json::array({vec(x.center), x.radius});
+        else if constexpr (std::is_same_v<T, FrameValue>)
+          return json::array({vec(x.origin), vec(x.tangent), vec(x.normal), vec(x.binormal),
+                              x.curvature, x.torsion});
+        else if constexpr (std::is_same_v<T, CurvaturesValue>)
+          return json::array({vec(x.point), x.k1, x.k2, vec(x.dir1), vec(x.dir2), vec(x.normal),
+                              x.gaussian, x.mean, x.classification});
+        else if constexpr (std::is_same_v<T, ScalarValue>) return json::array({x.value});
+        else return std::nullopt;  // curves, surfaces, solids: by provenance
+      },
+      value);
+}
+
+Value decode_plain(Kind kind, const json& a) {
+  array_of(a);
+  auto n = [&](std::size_t count) {
+    if (a.size() != count) fail("a " + std::string(kind_name(kind)) + " value needs " +
+                                std::to_string(count) + " entries");
+  };
+  switch (kind) {
+    case Kind::Point: n(1); return PointValue{vec3(a[0])};
+    case Kind::Line: {
+      if (a.size() != 2 && a.size() != 4) fail("a line value needs 2 or 4 entries");
+      LineValue l{vec3(a[0]), vec3(a[1]), std::nullopt};
+      if (a.size() == 4) l.segment = std::make_pair(vec3(a[2]), vec3(a[3]));
+      return l;
+    }
+    case Kind::Plane: n(2); return PlaneValue{vec3(a[0]), vec3(a[1])};
+    case Kind::Circle: n(4); return CircleValue{vec3(a[0]), vec3(a[1]), vec3(a[2]), number(a[3])};
+    case Kind::Ellipse:
+      n(5);
+      return EllipseValue{vec3(a[0]), vec3(a[1]), vec3(a[2]), number(a[3]), number(a[4])};
+    case Kind::Sphere: n(2); return SphereValue{vec3(a[0]), number(a[1])};
+    case Kind::Frame:
+      n(6);
+      return FrameValue{vec3(a[0]), vec3(a[1]), vec3(a[2]), vec3(a[3]), number(a[4]), number(a[5])};
+    case Kind::Curvatures:
+      n(9);
+      return CurvaturesValue{vec3(a[0]), number(a[1]), number(a[2]), vec3(a[3]), vec3(a[4]),
+                             vec3(a[5]), number(a[6]),  number(a[7]), text(a[8])};
+    case Kind::Scalar: n(1); return ScalarValue{number(a[0])};
+    default: fail("a " + std::string(kind_name(kind)) + " is not stored by value");
+  }
+}
+
+/// SHA-256 of a rebuilt value's kind and exact geometry description.
+std::string fingerprint(const Evaluation& e) {
+  std::string s(kind_name(e.kind));
+  s += ' ';
+  if (e.value)
+    std::visit(
+        [&](const auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, CurveValue>) x.curve->append_canonical(s);
+          else if constexpr (std::is_same_v<T, SurfaceValue>) x.surface->append_canonical(s);
+          else if constexpr (std::is_same_v<T, SolidValue>) x.solid->append_canonical(s);
+        },
+        *e.value);
+  else
+    s += "undefined:" + e.reason;
+  return sha256_hex(s);
+}
+
+}  // namespace
+
+// ---- the restored state and its pending rebuilds ----
+
+struct ConstructionSnapshot::Impl {
+  struct Build {
+    int definition;
+    std::vector<int> inputs;  // evaluations of def.inputs at the time
+    int previous;             // -1: none
+    std::string fingerprint;
+  };
+  Construction* construction = nullptr;
+  std::vector<std::shared_ptr<const Definition>> definitions;
+  std::vector<std::shared_ptr<Evaluation>> evaluations;  // placeholders until rebuilt
+  std::vector<std::optional<Build>> builds;              // set while pending
+  std::unordered_map<const Evaluation*, std::size_t> index_of;
+  std::size_t pending = 0;
+
+  // Decoded state, installed into the construction after validation.
+  std::vector<std::string> slot_ids;
+  std::vector<std::pair<int, int>> slots;  // (definition, evaluation), -1 if not live
+  struct Change {
+    int slot, before_def, before_eval, after_def, after_eval;
+  };
+  struct Entry {
+    std::vector<Change> changes;
+    int64_t auto_id_before, auto_id_after;
+  };
+  std::vector<Entry> history;
+  std::size_t cursor = 0;
+  int64_t auto_id = 0;
+  std::string hash;
+};
+
+ConstructionSnapshot::ConstructionSnapshot(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ConstructionSnapshot::ConstructionSnapshot(ConstructionSnapshot&&) noexcept = default;
+ConstructionSnapshot& ConstructionSnapshot::operator=(ConstructionSnapshot&&) noexcept = default;
+ConstructionSnapshot::~ConstructionSnapshot() = default;
+
+std::size_t ConstructionSnapshot::pending() const { return impl_ ? impl_->pending : 0; }
+
+// ---- capture ----
+
+std::string ConstructionSnapshot::capture(const Construction& c) {
+  std::unordered_map<const Definition*, int> def_index;
+  std::vector<const Definition*> defs;
+  std::unordered_map<const Evaluation*, int> eval_index;
+  json evaluations = json::array();
+
+  auto def_id = [&](const std::shared_ptr<const Definition>& d) -> int {
+    if (!d) return -1;
+    auto [it, inserted] = def_index.emplace(d.get(), static_cast<int>(defs.size()));
+    if (inserted) {
+      if (d->inputs != referenced_slots(d->fields))
+        fail("'" + d->id + "' has inputs that its fields do not reference");
+      defs.push_back(d.get());
+    }
+    return it->second;
+  };
+  auto eval_id = [&](const Evaluation* e) -> int {
+    if (!e) return -1;
+    auto it = eval_index.find(e);
+    if (it == eval_index.end()) fail("the construction holds an evaluation its history did not make");
+    return it->second;
+  };
+
+  // Walk the history from the empty construction: the state before each
+  // change is what the evaluation it brings was computed from.
+  std::vector<Construction::Slot> sim(c.slots_.size());
+  auto check_state = [&] {
+    for (std::size_t s = 0; s < sim.size(); ++s)
+      if (sim[s].definition != c.slots_[s].definition ||
+          sim[s].evaluation != c.slots_[s].evaluation)
+        fail("the construction's objects do not follow from its history");
+  };
+  if (c.cursor_ == 0) check_state();
+  json history = json::array();
+  for (std::size_t k = 0; k < c.history_.size(); ++k) {
+    const auto& entry = c.history_[k];
+    json changes = json::array();
+    for (const auto& ch : entry.changes) {
+      if (ch.slot < 0 || static_cast<std::size_t>(ch.slot) >= sim.size())
+        fail("a history entry names a slot that does not exist");
+      auto& cur = sim[ch.slot];
+      if (cur.definition != ch.before.definition || cur.evaluation != ch.before.evaluation)
+        fail("a history entry does not start from the state before it");
+      const int after_def = def_id(ch.after.definition);
+      if (ch.after.evaluation && !eval_index.count(ch.after.evaluation.get())) {
+        const Evaluation& e = *ch.after.evaluation;
+        json j{{"kind", std::string(kind_name(e.kind))}};
+        if (!e.defined()) {
+          j["reason"] = e.reason;
+        } else if (auto plain = encode_plain(*e.value)) {
+          j["value"] = std::move(*plain);
+        } else {
+          // Which previous evaluation the kernel passed (construction.cpp):
+          // none at creation or for a root whose fields changed, else the
+          // slot's evaluation before the change.
+          const Definition& d = *ch.after.definition;
+          const Evaluation* previous = nullptr;
+          if (ch.before.definition &&
+              (ch.before.definition == ch.after.definition || ch.before.definition->fields == d.fields))
+            previous = ch.before.evaluation.get();
+          json inputs = json::array();
+          for (int in : d.inputs) {
+            if (!sim[in].definition || !sim[in].evaluation)
+              fail("'" + d.id + "' was computed from an object that was not there");
+            inputs.push_back(eval_id(sim[in].evaluation.get()));
+          }
+          j["definition"] = after_def;
+          j["inputs"] = std::move(inputs);
+          j["previous"] = eval_id(previous);
+          j["fingerprint"] = fingerprint(e);
+        }
+        eval_index.emplace(&e, static_cast<int>(evaluations.size()));
+        evaluations.push_back(std::move(j));
+      }
+      changes.push_back(json::array({ch.slot, def_id(ch.before.definition),
+                                     eval_id(ch.before.evaluation.get()), after_def,
+                                     eval_id(ch.after.evaluation.get())}));
+      cur = ch.after;
+    }
+    history.push_back({{"changes", std::move(changes)},
+                       {"auto_id_before", entry.auto_id_before},
+                       {"auto_id_after", entry.auto_id_after}});
+    if (k + 1 == c.cursor_) check_state();
+  }
+
+  json slots = json::array();
+  for (const auto& s : c.slots_)
+    slots.push_back(s.definition
+                        ? json::array({def_id(s.definition), eval_id(s.evaluation.get())})
+                        : json(nullptr));
+  json definitions = json::array();
+  for (const Definition* d : defs) {
+    json fields = json::array();
+    for (const auto& f : d->fields) fields.push_back(encode_field(f));
+    const Attributes& a = d->attributes;
+    definitions.push_back({{"id", d->id},
+                           {"op", d->op->name},
+                           {"fields", std::move(fields)},
+                           {"attributes", json::array({a.user, a.layer, a.visible,
+                                                       a.color ? json(*a.color) : json(nullptr)})}});
+  }
+  json out{{"format", kFormat},
+           {"version", kSnapshotVersion},
+           {"hash", state_hash(c)},
+           {"slot_ids", c.slot_ids_},
+           {"auto_id", c.auto_id_},
+           {"cursor", c.cursor_},
+           {"definitions", std::move(definitions)},
+           {"evaluations", std::move(evaluations)},
+           {"slots", std::move(slots)},
+           {"history", std::move(history)}};
+  return out.dump();
+}
+
+// ---- restore ----
+
+ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_view bytes,
+                                                   std::string_view expected_hash) {
+  auto impl = std::make_unique<Impl>();
+  impl->construction = &c;
+  Impl& m = *impl;
+  try {
+    json j;
+    try {
+      j = json::parse(bytes.begin(), bytes.end());
+    } catch (const json::exception&) {
+      fail("the state is not JSON");
+    }
+    if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
+      fail("the state is not a construction snapshot");
+    const int64_t version = integer(member(j, "version"));
+    if (version != kSnapshotVersion)
+      fail("snapshot version " + std::to_string(version) + " is not supported (this build reads " +
+           std::to_string(kSnapshotVersion) + "); replay the session from its start");
+    m.hash = text(member(j, "hash"));
+    if (!expected_hash.empty() && m.hash != expected_hash)
+      fail("the state is of hash " + m.hash + ", not the recorded " + std::string(expected_hash));
+    for (const auto& id : array_of(member(j, "slot_ids"))) m.slot_ids.push_back(text(id));
+    const std::size_t n = m.slot_ids.size();
+    m.auto_id = integer(member(j, "auto_id"));
+
+    for (const auto& d : array_of(member(j, "definitions"))) {
+      auto def = std::make_shared<Definition>();
+      def->id = text(member(d, "id"));
+      const std::string& op = text(member(d, "op"));
+      def->op = c.registry().find(op);
+      if (!def->op) fail("unknown op '" + op + "'");
+      const json& fields = array_of(member(d, "fields"), def->op->fields.size());
+      for (std::size_t i = 0; i < fields.size(); ++i)
+        def->fields.push_back(decode_field(fields[i], def->op->fields[i], n));
+      def->inputs = referenced_slots(def->fields);
+      const json& a = array_of(member(d, "attributes"), 4);
+      def->attributes.user = integer(a[0]);
+      def->attributes.layer = integer(a[1]);
+      if (!a[2].is_boolean()) fail("expected a boolean");
+      def->attributes.visible = a[2].get<bool>();
+      if (!a[3].is_null()) def->attributes.color = text(a[3]);
+      m.definitions.push_back(std::move(def));
+    }
+
+    const json& evals = array_of(member(j, "evaluations"));
+    for (std::size_t i = 0; i < evals.size(); ++i) {
+      const json& e = evals[i];
+      auto eval = std::make_shared<Evaluation>();
+      const std::string& kind = text(member(e, "kind"));
+      const auto k = kind_from_name(kind);
+      if (!k) fail("unknown kind '" + kind + "'");
+      eval->kind = *k;
+      std::optional<Impl::Build> build;
+      if (e.contains("reason")) {
+        eval->reason = text(e["reason"]);
+      } else if (e.contains("value")) {
+        eval->value = decode_plain(*k, e["value"]);
+      } else {
+        if (*k != Kind::Curve && *k != Kind::Surface && *k != Kind::Solid)
+          fail("a " + kind + " is stored by value, not rebuilt");
+        Impl::Build b;
+        b.definition = index_in(member(e, "definition"), m.definitions.size(), false);
+        const json& inputs =
+            array_of(member(e, "inputs"), m.definitions[b.definition]->inputs.size());
+        for (const auto& in : inputs) b.inputs.push_back(index_in(in, i, false));
+        b.previous = index_in(member(e, "previous"), i);
+        b.fingerprint = text(member(e, "fingerprint"));
+        eval->reason = kPlaceholderReason;
+        build = std::move(b);
+        ++m.pending;
+      }
+      m.index_of.emplace(eval.get(), i);
+      m.evaluations.push_back(std::move(eval));
+      m.builds.push_back(std::move(build));
+    }
+
+    // A (definition, evaluation) pair placed in `slot`: both or neither, the
+    // definition's id the slot's, its inputs earlier slots.
+    auto pair_at = [&](int slot, const json& d, const json& e) {
+      const int di = index_in(d, m.definitions.size()), ei = index_in(e, m.evaluations.size());
+      if ((di < 0) != (ei < 0)) fail("an object without its evaluation");
+      if (di >= 0) {
+        const Definition& def = *m.definitions[di];
+        if (def.id != m.slot_ids[slot]) fail("object '" + def.id + "' in the slot of another id");
+        if (!def.inputs.empty() && def.inputs.back() >= slot)
+          fail("'" + def.id + "' uses an object created after it");
+      }
+      return std::make_pair(di, ei);
+    };
+
+    const json& slots = array_of(member(j, "slots"), n);
+    for (std::size_t s = 0; s < n; ++s)
+      m.slots.push_back(slots[s].is_null()
+                            ? std::make_pair(-1, -1)
+                            : pair_at(static_cast<int>(s), array_of(slots[s], 2)[0], slots[s][1]));
+    for (const auto& entry : array_of(member(j, "history"))) {
+      Impl::Entry out;
+      for (const auto& ch : array_of(member(entry, "changes"))) {
+        array_of(ch, 5);
+        const int slot = index_in(ch[0], n, false);
+        const auto before = pair_at(slot, ch[1], ch[2]), after = pair_at(slot, ch[3], ch[4]);
+        out.changes.push_back({slot, before.first, before.second, after.first, after.second});
+      }
+      out.auto_id_before = integer(member(entry, "auto_id_before"));
+      out.auto_id_after = integer(member(entry, "auto_id_after"));
+      m.history.push_back(std::move(out));
+    }
+    const int64_t cursor = integer(member(j, "cursor"));
+    if (cursor < 0 || static_cast<uint64_t>(cursor) > m.history.size())
+      fail("the undo position is outside the history");
+    m.cursor = static_cast<std::size_t>(cursor);
+
+    // The history must be a walk from the empty construction through the
+    // current state, with unique live ids at every step.
+    std::vector<std::pair<int, int>> sim(n, {-1, -1});
+    std::map<std::string, int, std::less<>> live;
+    auto check_state = [&] {
+      if (sim != m.slots) fail("the objects do not follow from the history");
+    };
+    if (m.cursor == 0) check_state();
+    for (std::size_t k = 0; k < m.history.size(); ++k) {
+      for (const auto& ch : m.history[k].changes) {
+        auto& cur = sim[ch.slot];
+        if (cur != std::make_pair(ch.before_def, ch.before_eval))
+          fail("history entry " + std::to_string(k) + " does not start from the state before it");
+        const std::string* old_id = cur.first >= 0 ? &m.definitions[cur.first]->id : nullptr;
+        const std::string* new_id = ch.after_def >= 0 ? &m.definitions[ch.after_def]->id : nullptr;
+        if (!(old_id && new_id && *old_id == *new_id)) {
+          if (old_id) live.erase(*old_id);
+          if (new_id && !live.emplace(*new_id, ch.slot).second)
+            fail("two live objects with the id '" + *new_id + "'");
+        }
+        cur = {ch.after_def, ch.after_eval};
+      }
+      if (k + 1 == m.cursor) check_state();
+    }
+  } catch (const SnapshotError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(std::string("unreadable state (") + e.what() + ")");
+  }
+
+  try {
+    install(c, m);
+    for (const auto& [d, e] : m.slots)
+      if (e >= 0) materialize(c, m, static_cast<std::size_t>(e));
+    const std::string restored = state_hash(c);
+    if (restored != m.hash)
+      fail("the restored construction's hash " + restored + " is not the captured " + m.hash);
+  } catch (...) {
+    reset(c);
+    throw;
+  }
+  // Drop what only decoding needed.
+  m.slots.clear();
+  m.history.clear();
+  m.slot_ids.clear();
+  return ConstructionSnapshot(std::move(impl));
+}
+
+void ConstructionSnapshot::reset(Construction& c) {
+  c.slots_.clear();
+  c.dependents_.clear();
+  c.slot_ids_.clear();
+  c.live_ids_.clear();
+  c.live_count_ = 0;
+  c.history_.clear();
+  c.cursor_ = 0;
+  c.auto_id_ = 0;
+  c.visit_mark_.clear();
+  c.visit_epoch_ = 0;
+}
+
+void ConstructionSnapshot::install(Construction& c, Impl& m) {
+  reset(c);
+  auto slot_of = [&](int d, int e) {
+    return d < 0 ? Construction::Slot{} : Construction::Slot{m.definitions[d], m.evaluations[e]};
+  };
+  const std::size_t n = m.slot_ids.size();
+  c.slots_.resize(n);
+  c.dependents_.resize(n);
+  c.slot_ids_ = m.slot_ids;
+  for (std::size_t s = 0; s < n; ++s) {
+    const auto [d, e] = m.slots[s];
+    if (d < 0) continue;
+    c.slots_[s] = slot_of(d, e);
+    const Definition& def = *m.definitions[d];
+    c.live_ids_[def.id] = static_cast<int>(s);
+    ++c.live_count_;
+    for (int in : def.inputs) c.dependents_[in].push_back(static_cast<int>(s));  // ascending
+  }
+  for (const auto& entry : m.history) {
+    Construction::HistoryEntry h;
+    h.auto_id_before = entry.auto_id_before;
+    h.auto_id_after = entry.auto_id_after;
+    for (const auto& ch : entry.changes)
+      h.changes.push_back({ch.slot, slot_of(ch.before_def, ch.before_eval),
+                           slot_of(ch.after_def, ch.after_eval)});
+    c.history_.push_back(std::move(h));
+  }
+  c.cursor_ = m.cursor;
+  c.auto_id_ = m.auto_id;
+}
+
+void ConstructionSnapshot::materialize(Construction& c, Impl& m, std::size_t eval) {
+  if (!m.builds[eval]) return;
+  // Every pending evaluation this one needs; they all come before it, so
+  // ascending order builds inputs first.
+  std::vector<std::size_t> order, stack{eval};
+  std::unordered_set<std::size_t> seen;
+  while (!stack.empty()) {
+    const std::size_t x = stack.back();
+    stack.pop_back();
+    if (!m.builds[x] || !seen.insert(x).second) continue;
+    order.push_back(x);
+    for (int in : m.builds[x]->inputs) stack.push_back(static_cast<std::size_t>(in));
+    if (m.builds[x]->previous >= 0) stack.push_back(static_cast<std::size_t>(m.builds[x]->previous));
+  }
+  std::sort(order.begin(), order.end());
+  static const auto present = std::make_shared<const Definition>();  // "the input was live"
+  for (std::size_t x : order) {
+    const Impl::Build& b = *m.builds[x];
+    const Definition& def = *m.definitions[b.definition];
+    // Put the inputs the evaluation had in their slots for the builder, then
+    // put the current ones back.
+    std::vector<std::pair<int, Construction::Slot>> saved;
+    saved.reserve(def.inputs.size());
+    std::shared_ptr<const Evaluation> rebuilt;
+    std::string error;
+    for (std::size_t i = 0; i < def.inputs.size(); ++i) {
+      const int s = def.inputs[i];
+      saved.emplace_back(s, c.slots_[s]);
+      c.slots_[s] = Construction::Slot{present, m.evaluations[b.inputs[i]]};
+    }
+    try {
+      rebuilt = c.evaluate(def, b.previous >= 0 ? m.evaluations[b.previous].get() : nullptr);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    for (auto it = saved.rbegin(); it != saved.rend(); ++it) c.slots_[it->first] = it->second;
+    if (!rebuilt) fail("'" + def.id + "' is rejected when rebuilt: " + error);
+    if (fingerprint(*rebuilt) != b.fingerprint)
+      fail("'" + def.id + "' does not rebuild to its recorded geometry" +
+           (rebuilt->defined() ? std::string() : " (" + rebuilt->reason + ")"));
+    *m.evaluations[x] = *rebuilt;  // the placeholder every holder shares
+    m.builds[x].reset();
+    --m.pending;
+  }
+}
+
+void ConstructionSnapshot::materialize_entry(Construction& c, Impl& m, std::size_t entry,
+                                             bool befores) {
+  for (const auto& ch : c.history_.at(entry).changes) {
+    const Evaluation* e = (befores ? ch.before : ch.after).evaluation.get();
+    if (!e) continue;
+    auto it = m.index_of.find(e);
+    if (it != m.index_of.end()) materialize(c, m, it->second);
+  }
+}
+
+void ConstructionSnapshot::prepare(const nlohmann::json& command) {
+  if (!impl_ || impl_->pending == 0 || !command.is_object()) return;
+  Construction& c = *impl_->construction;
+  auto op = command.find("op");
+  if (op == command.end() || !op->is_string()) return;
+  if (*op == "undo" && c.cursor_ > 0) materialize_entry(c, *impl_, c.cursor_ - 1, true);
+  if (*op == "redo" && c.cursor_ < c.history_.size()) materialize_entry(c, *impl_, c.cursor_, false);
+}
+
+void ConstructionSnapshot::materialize_all() {
+  if (!impl_) return;
+  for (std::size_t i = 0; i < impl_->builds.size() && impl_->pending > 0; ++i)
+    materialize(*impl_->construction, *impl_, i);
+}
+
+}  // namespace c3d
