@@ -461,10 +461,9 @@ TEST(SurfaceCurvatures, InterpolatedSaddleIsHyperbolicAndNearTheClosedForm) {
     curvatures_near(s, "s", id, Vec3(x, y, x * x - y * y), pc);
     const double W = 1 + 4 * x * x + 4 * y * y;
     EXPECT_EQ(s.json(pc)["class"], "hyperbolic");
-    // An interpolant, not the surface itself. With OCCT's default chord-length
-    // parameters the curvature is off by up to 13% here (measured: 2.6%, 12.8%,
-    // 11.1% at these points; iso-parametric parameters would give < 0.3%).
-    EXPECT_TRUE(near_relative(s.num(pc, "gaussian"), -4 / (W * W), 0.15)) << id;
+    // An interpolant, not the surface itself: with iso-parametric parameters
+    // its curvature is within 0.3% here (chord-length parameters were 13% off).
+    EXPECT_TRUE(near_relative(s.num(pc, "gaussian"), -4 / (W * W), 0.005)) << id;
     expect_consistent(s, pc);
   }
 }
