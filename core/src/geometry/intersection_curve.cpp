@@ -83,22 +83,21 @@ double IntersectionCurve::seed_parameter_near(const Vec3& q) const {
   return t;
 }
 
-IntersectionParameters IntersectionCurve::refine_at(double t, const SeedJet& s) const {
+IntersectionParameters IntersectionCurve::refine_at(const SeedJet& s) const {
   auto r = refine_intersection_in_plane(*s1_, *s2_, s.p, s.d1, guess_near(s.p));
   if (!r)
     throw Undefined("the intersection point could not be refined onto both surfaces here");
   return *r;
-  (void)t;
 }
 
 CurveJet IntersectionCurve::jet(double t) const {
   const SeedJet s = seed_jet(t);
-  return compute_intersection_jet(*s1_, *s2_, refine_at(t, s), s);
+  return compute_intersection_jet(*s1_, *s2_, refine_at(s), s);
 }
 
 Vec3 IntersectionCurve::point(double t) const {
   const SeedJet s = seed_jet(t);
-  const IntersectionParameters at = refine_at(t, s);
+  const IntersectionParameters at = refine_at(s);
   return s1_->point(at.uv1.x(), at.uv1.y());
 }
 

@@ -36,7 +36,7 @@ class IntersectionCurve final : public CurveGeometry {
 
  private:
   SeedJet seed_jet(double t) const;
-  IntersectionParameters refine_at(double t, const SeedJet& s) const;
+  IntersectionParameters refine_at(const SeedJet& s) const;
   IntersectionParameters guess_near(const Vec3& q) const;
   /// Seed parameter nearest to q (on the seed only: cheap).
   double seed_parameter_near(const Vec3& q) const;

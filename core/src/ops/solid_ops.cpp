@@ -77,7 +77,6 @@ Value build_slice(const BuildInputs& in) {
   opencascade::handle<Geom_Surface> s = BRep_Tool::Surface(face.Face());
   ParameterBounds b;
   BRepTools::UVBounds(face.Face(), b.u0, b.u1, b.v0, b.v1);
-  (void)s;
   return SurfaceValue{std::make_shared<OcctSurface>(s, b)};
 }
 
