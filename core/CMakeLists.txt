@@ -5,16 +5,20 @@ find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData Mode
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
 
-file(GLOB C3D_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/geometry/*.cpp src/ops/*.cpp src/journal/*.cpp)
+file(GLOB C3D_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/geometry/*.cpp src/ops/*.cpp src/journal/*.cpp
+     src/interaction/*.cpp)
 c3d_add_library(core SOURCES ${C3D_CORE_SOURCES})
 target_include_directories(c3d_core SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(c3d_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
          TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
          TKShHealing TKOffset TKMesh TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKSTL
-  PRIVATE OpenSSL::Crypto)
+  PRIVATE OpenSSL::Crypto SQLite::SQLite3 Threads::Threads)
 
 find_package(CLI11 REQUIRED)
-c3d_add_executable(c3d tools/c3d_main.cpp tools/eval_command.cpp tools/export_command.cpp)
+c3d_add_executable(c3d tools/c3d_main.cpp tools/eval_command.cpp tools/export_command.cpp
+                       tools/replay_command.cpp tools/journal_command.cpp)
 target_link_libraries(c3d PRIVATE c3d::core CLI11::CLI11)

@@ -10,6 +10,26 @@ target_compile_definitions(c3d_unit_tests PRIVATE
   C3D_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/reference/eval"
   C3D_BINARY="$<TARGET_FILE:c3d>")
 gtest_discover_tests(c3d_unit_tests DISCOVERY_TIMEOUT 60)
+# The journal tests edit SQLite files directly and reach the sample codec.
+find_package(SQLite3 REQUIRED)
+target_link_libraries(c3d_unit_tests PRIVATE SQLite::SQLite3)
+target_include_directories(c3d_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+# The recording process that the crash tests SIGKILL.
+c3d_add_executable(journal_crash_child long/journal_crash_child.cpp)
+target_link_libraries(journal_crash_child PRIVATE c3d::core)
+add_dependencies(c3d_unit_tests journal_crash_child)
+target_compile_definitions(c3d_unit_tests PRIVATE
+  C3D_JOURNAL_CRASH_CHILD="$<TARGET_FILE:journal_crash_child>")
+# Long tests (ctest -L long): the journal's crash loop.
+file(GLOB C3D_LONG_TESTS CONFIGURE_DEPENDS long/test_*.cpp)
+c3d_add_executable(c3d_long_tests ${C3D_LONG_TESTS})
+target_link_libraries(c3d_long_tests PRIVATE c3d::core SQLite::SQLite3 GTest::gtest_main)
+target_include_directories(c3d_long_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src unit)
+add_dependencies(c3d_long_tests journal_crash_child)
+target_compile_definitions(c3d_long_tests PRIVATE
+  C3D_JOURNAL_CRASH_CHILD="$<TARGET_FILE:journal_crash_child>")
+gtest_discover_tests(c3d_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)
+add_subdirectory(fuzz)  # the journal readers' fuzz targets (ctest -L long)
 
 if(C3D_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -17,5 +37,6 @@ if(C3D_BUILD_BENCHMARKS)
   if(C3D_BENCHES)
     c3d_add_executable(c3d_bench ${C3D_BENCHES})
     target_link_libraries(c3d_bench PRIVATE c3d::core benchmark::benchmark)
+    target_link_libraries(c3d_bench PRIVATE SQLite::SQLite3)  # the journal's raw-insert baseline
   endif()
 endif()

@@ -11,25 +11,44 @@
 
 namespace c3d {
 
-// The snapshot is one JSON object:
+// A snapshot is a line "c3d-construction-snapshot <version> <SHA-256 of the
+// rest>", a newline, and one JSON object:
 //   {"format": "c3d-construction-snapshot", "version": 1, "hash": <state hash>,
 //    "slot_ids": [id of every slot, live or not], "auto_id": n, "cursor": n,
 //    "definitions": [{"id", "op", "fields": [field...], "attributes": [user, layer, visible, color]}],
 //    "evaluations": [{"kind", "reason"} | {"kind", "value": [...]} |
-//                    {"kind", "definition": d, "inputs": [e...], "previous": e|-1, "fingerprint"}],
+//                    {"kind", "definition": d, "inputs": [e...], "previous": e|-1,
+//                     "fingerprint", "probe"?: [x, y, z]}],
 //    "slots": [[d, e] | null per slot],
 //    "history": [{"changes": [[slot, before d, before e, after d, after e]...],
-//                 "auto_id_before": n, "auto_id_after": n}]}
+//                 "auto_id_before": n, "auto_id_after": n, "drag": token, "root": slot}]}
 // Indices refer to "definitions" and "evaluations"; -1 is none. Evaluations
 // are listed in the order the history created them, so the inputs and the
 // previous evaluation of a rebuilt one always come before it.
+//
+// The provenance is read off the history: walking it from the empty
+// construction, the state before each change is what the evaluation it brings
+// was computed from (construction.cpp evaluates a command's objects in slot
+// order, each against the slots already updated). The one thing the history
+// does not keep is the evaluations between the first and the last move of a
+// drag (merged into one entry), one of which an intersection following its
+// branch through them was passed as its previous value.
+//
+// Rebuilding with the exact previous evaluation would also chain every
+// version of an intersection back to its creation. So a rebuild first passes,
+// as the previous value, a point on its own recorded curve (`probe`) - or
+// none for surfaces and solids: the one builder that reads its previous value
+// (intersect) picks the part nearest to it, which is the recorded part, and
+// the others ignore it. The fingerprint decides; only if it does not match is
+// the exact previous evaluation rebuilt and passed.
 
 using json = nlohmann::json;
 
 namespace {
 
 constexpr const char* kFormat = "c3d-construction-snapshot";
-constexpr const char* kPlaceholderReason = "not rebuilt from the checkpoint yet";
+constexpr const char* kPlaceholderReason =
+    "not rebuilt from the checkpoint yet (ConstructionSnapshot::materialize_all)";
 
 [[noreturn]] void fail(const std::string& what) { throw SnapshotError("checkpoint: " + what); }
 
@@ -249,6 +268,8 @@ struct ConstructionSnapshot::Impl {
     std::vector<int> inputs;  // evaluations of def.inputs at the time
     int previous;             // -1: none
     std::string fingerprint;
+    std::optional<Vec3> probe;  // a point of the recorded curve
+    bool tried_without_previous = false;
   };
   Construction* construction = nullptr;
   std::vector<std::shared_ptr<const Definition>> definitions;
@@ -266,6 +287,8 @@ struct ConstructionSnapshot::Impl {
   struct Entry {
     std::vector<Change> changes;
     int64_t auto_id_before, auto_id_after;
+    std::string drag;
+    int root;
   };
   std::vector<Entry> history;
   std::size_t cursor = 0;
@@ -329,6 +352,9 @@ std::string ConstructionSnapshot::capture(const Construction& c) {
       if (ch.after.evaluation && !eval_index.count(ch.after.evaluation.get())) {
         const Evaluation& e = *ch.after.evaluation;
         json j{{"kind", std::string(kind_name(e.kind))}};
+        if (!e.defined() && e.reason == kPlaceholderReason)
+          fail("the construction was restored from a checkpoint and not rebuilt; call "
+               "ConstructionSnapshot::materialize_all() before capturing it");
         if (!e.defined()) {
           j["reason"] = e.reason;
         } else if (auto plain = encode_plain(*e.value)) {
@@ -352,6 +378,9 @@ std::string ConstructionSnapshot::capture(const Construction& c) {
           j["inputs"] = std::move(inputs);
           j["previous"] = eval_id(previous);
           j["fingerprint"] = fingerprint(e);
+          if (const auto* cv = std::get_if<CurveValue>(&*e.value))
+            j["probe"] = vec(cv->curve->point(
+                0.5 * (cv->curve->first_parameter() + cv->curve->last_parameter())));
         }
         eval_index.emplace(&e, static_cast<int>(evaluations.size()));
         evaluations.push_back(std::move(j));
@@ -363,7 +392,9 @@ std::string ConstructionSnapshot::capture(const Construction& c) {
     }
     history.push_back({{"changes", std::move(changes)},
                        {"auto_id_before", entry.auto_id_before},
-                       {"auto_id_after", entry.auto_id_after}});
+                       {"auto_id_after", entry.auto_id_after},
+                       {"drag", entry.drag},
+                       {"root", entry.root}});
     if (k + 1 == c.cursor_) check_state();
   }
 
@@ -393,7 +424,9 @@ std::string ConstructionSnapshot::capture(const Construction& c) {
            {"evaluations", std::move(evaluations)},
            {"slots", std::move(slots)},
            {"history", std::move(history)}};
-  return out.dump();
+  const std::string body = out.dump();
+  return std::string(kFormat) + " " + std::to_string(kSnapshotVersion) + " " + sha256_hex(body) +
+         "\n" + body;
 }
 
 // ---- restore ----
@@ -404,9 +437,25 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
   impl->construction = &c;
   Impl& m = *impl;
   try {
+    // The first line: format, version, digest of the rest.
+    const auto eol = bytes.find('\n');
+    const std::string_view first = bytes.substr(0, std::min(eol, std::size_t{200}));
+    const std::string magic = std::string(kFormat) + " ";
+    if (eol == std::string_view::npos || first.substr(0, magic.size()) != magic)
+      fail("the state is not a construction snapshot");
+    const std::string_view rest = first.substr(magic.size());
+    const auto space = rest.find(' ');
+    const std::string_view version_text = rest.substr(0, space);
+    if (version_text != std::to_string(kSnapshotVersion))
+      fail("snapshot version " + std::string(version_text.substr(0, 20)) +
+           " is not supported (this build reads " + std::to_string(kSnapshotVersion) +
+           "); replay the session from its start");
+    const std::string_view body = bytes.substr(eol + 1);
+    if (space == std::string_view::npos || rest.substr(space + 1) != sha256_hex(std::string(body)))
+      fail("the state is damaged (its digest does not match)");
     json j;
     try {
-      j = json::parse(bytes.begin(), bytes.end());
+      j = json::parse(body.begin(), body.end());
     } catch (const json::exception&) {
       fail("the state is not JSON");
     }
@@ -465,6 +514,7 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
         for (const auto& in : inputs) b.inputs.push_back(index_in(in, i, false));
         b.previous = index_in(member(e, "previous"), i);
         b.fingerprint = text(member(e, "fingerprint"));
+        if (e.contains("probe")) b.probe = vec3(e["probe"]);
         eval->reason = kPlaceholderReason;
         build = std::move(b);
         ++m.pending;
@@ -503,6 +553,8 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
       }
       out.auto_id_before = integer(member(entry, "auto_id_before"));
       out.auto_id_after = integer(member(entry, "auto_id_after"));
+      out.drag = text(member(entry, "drag"));
+      out.root = index_in(member(entry, "root"), n);
       m.history.push_back(std::move(out));
     }
     const int64_t cursor = integer(member(j, "cursor"));
@@ -535,8 +587,10 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
       if (k + 1 == m.cursor) check_state();
     }
   } catch (const SnapshotError&) {
+    reset(c);
     throw;
   } catch (const std::exception& e) {
+    reset(c);
     fail(std::string("unreadable state (") + e.what() + ")");
   }
 
@@ -593,6 +647,8 @@ void ConstructionSnapshot::install(Construction& c, Impl& m) {
     Construction::HistoryEntry h;
     h.auto_id_before = entry.auto_id_before;
     h.auto_id_after = entry.auto_id_after;
+    h.drag = entry.drag;
+    h.root = entry.root;
     for (const auto& ch : entry.changes)
       h.changes.push_back({ch.slot, slot_of(ch.before_def, ch.before_eval),
                            slot_of(ch.after_def, ch.after_eval)});
@@ -603,48 +659,76 @@ void ConstructionSnapshot::install(Construction& c, Impl& m) {
 }
 
 void ConstructionSnapshot::materialize(Construction& c, Impl& m, std::size_t eval) {
-  if (!m.builds[eval]) return;
-  // Every pending evaluation this one needs; they all come before it, so
-  // ascending order builds inputs first.
-  std::vector<std::size_t> order, stack{eval};
-  std::unordered_set<std::size_t> seen;
-  while (!stack.empty()) {
-    const std::size_t x = stack.back();
-    stack.pop_back();
-    if (!m.builds[x] || !seen.insert(x).second) continue;
-    order.push_back(x);
-    for (int in : m.builds[x]->inputs) stack.push_back(static_cast<std::size_t>(in));
-    if (m.builds[x]->previous >= 0) stack.push_back(static_cast<std::size_t>(m.builds[x]->previous));
-  }
-  std::sort(order.begin(), order.end());
   static const auto present = std::make_shared<const Definition>();  // "the input was live"
-  for (std::size_t x : order) {
+  // Rebuilds evaluation x on its recorded inputs with `previous`; null if the
+  // result is not the recorded geometry.
+  auto attempt = [&](std::size_t x, const Evaluation* previous, std::string& error) {
     const Impl::Build& b = *m.builds[x];
     const Definition& def = *m.definitions[b.definition];
     // Put the inputs the evaluation had in their slots for the builder, then
     // put the current ones back.
     std::vector<std::pair<int, Construction::Slot>> saved;
     saved.reserve(def.inputs.size());
-    std::shared_ptr<const Evaluation> rebuilt;
-    std::string error;
     for (std::size_t i = 0; i < def.inputs.size(); ++i) {
       const int s = def.inputs[i];
       saved.emplace_back(s, c.slots_[s]);
       c.slots_[s] = Construction::Slot{present, m.evaluations[b.inputs[i]]};
     }
+    std::shared_ptr<const Evaluation> out;
     try {
-      rebuilt = c.evaluate(def, b.previous >= 0 ? m.evaluations[b.previous].get() : nullptr);
+      out = c.evaluate(def, previous);
+      if (fingerprint(*out) != b.fingerprint) {
+        error = "it does not rebuild to its recorded geometry" +
+                (out->defined() ? std::string() : " (" + out->reason + ")");
+        out.reset();
+      }
     } catch (const std::exception& e) {
-      error = e.what();
+      error = std::string("it is rejected when rebuilt: ") + e.what();
     }
     for (auto it = saved.rbegin(); it != saved.rend(); ++it) c.slots_[it->first] = it->second;
-    if (!rebuilt) fail("'" + def.id + "' is rejected when rebuilt: " + error);
-    if (fingerprint(*rebuilt) != b.fingerprint)
-      fail("'" + def.id + "' does not rebuild to its recorded geometry" +
-           (rebuilt->defined() ? std::string() : " (" + rebuilt->reason + ")"));
+    return out;
+  };
+  auto done = [&](std::size_t x, const std::shared_ptr<const Evaluation>& rebuilt) {
     *m.evaluations[x] = *rebuilt;  // the placeholder every holder shares
     m.builds[x].reset();
     --m.pending;
+  };
+  // Depth first over the pending inputs (all earlier evaluations). The first
+  // attempt passes, as the previous value, a point of the recorded curve (see
+  // the comment at the top of the file) or none: it needs no earlier version
+  // of the object, so a rebuild costs its inputs, not the object's history.
+  // Only if that does not give the recorded geometry is the exact previous
+  // evaluation rebuilt and passed.
+  std::vector<std::size_t> stack{eval};
+  while (!stack.empty()) {
+    const std::size_t x = stack.back();
+    if (!m.builds[x]) {
+      stack.pop_back();
+      continue;
+    }
+    Impl::Build& b = *m.builds[x];
+    bool waiting = false;
+    for (int in : b.inputs)
+      if (m.builds[in]) stack.push_back(static_cast<std::size_t>(in)), waiting = true;
+    if (waiting) continue;
+    std::string error;
+    if (!b.tried_without_previous) {
+      b.tried_without_previous = true;
+      const Evaluation at_probe{Kind::Point, b.probe ? std::optional<Value>(PointValue{*b.probe}) : std::nullopt, {}};
+      if (auto rebuilt = attempt(x, b.probe ? &at_probe : nullptr, error)) {
+        done(x, rebuilt);
+        stack.pop_back();
+        continue;
+      }
+    }
+    if (b.previous >= 0 && m.builds[b.previous]) {
+      stack.push_back(static_cast<std::size_t>(b.previous));
+      continue;
+    }
+    auto rebuilt = attempt(x, b.previous >= 0 ? m.evaluations[b.previous].get() : nullptr, error);
+    if (!rebuilt) fail("'" + m.definitions[b.definition]->id + "': " + error);
+    done(x, rebuilt);
+    stack.pop_back();
   }
 }
 

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   };
   add(c3d::tools::add_eval_command);
   add(c3d::tools::add_export_command);
+  add(c3d::tools::add_replay_command);
+  add(c3d::tools::add_journal_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

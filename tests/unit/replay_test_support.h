@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "c3d/core/construction.h"
@@ -17,6 +18,8 @@
 #include "c3d/core/errors.h"
 #include "c3d/core/journal/journal_store.h"
 #include "c3d/core/journal/records.h"
+#include "c3d/core/journal/session_jsonl.h"
+#include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/state_hash.h"
 
 namespace c3d::test {
@@ -39,6 +42,11 @@ class MemoryJournal : public journal::JournalReader {
     std::optional<journal::Checkpoint> out;
     for (const auto& c : checkpoints)
       if (c.seq <= seq) out = c;
+    return out;
+  }
+  std::vector<int64_t> checkpoint_seqs() const override {
+    std::vector<int64_t> out;
+    for (const auto& c : checkpoints) out.push_back(c.seq);
     return out;
   }
   std::optional<std::size_t> index_of_command(int64_t seq) const override {
@@ -116,33 +124,26 @@ class SessionRecorder {
   Construction c_;
 };
 
-/// session.md's JSON Lines form of the journal (header, then one record a line).
+/// session.md's JSON Lines form of the journal, as the journal writes it
+/// (session_jsonl.h: canonical lines, checkpoints after their commands).
 inline std::string to_jsonl(const MemoryJournal& j) {
   std::ostringstream out;
-  nlohmann::ordered_json header{{"format", "c3d-session"}, {"version", 1}};
-  for (const auto& [k, v] : j.session_header.fields.items()) header[k] = v;
-  out << header.dump() << "\n";
-  for (const auto& r : j.records) {
-    nlohmann::ordered_json line;
-    if (const auto* s = std::get_if<journal::Sample>(&r)) {
-      line["t"] = s->t;
-      line["sample"] = {{"device", s->device},
-                        {"pos", {s->pos.x(), s->pos.y(), s->pos.z()}},
-                        {"rot", s->rot},
-                        {"buttons", s->buttons}};
-    } else if (const auto* c = std::get_if<journal::CommandRecord>(&r)) {
-      line["t"] = c->t;
-      line["command"] = c->command;
-      line["seq"] = c->seq;
-      if (c->hash) line["hash"] = *c->hash;
-    } else {
-      const auto& e = std::get<journal::EventRecord>(r);
-      line["t"] = e.t;
-      line[e.key] = e.data;
-    }
-    out << line.dump() << "\n";
-  }
+  journal::write_session_jsonl(j, out);
   return out.str();
+}
+
+/// The journal as a SQLite journal at `path` (sqlite_journal.h).
+inline void write_sqlite(const MemoryJournal& j, const std::string& path) {
+  journal::SqliteJournalWriter w(path);
+  w.write_header(j.session_header);
+  std::size_t next_checkpoint = 0;
+  for (const auto& r : j.records) {
+    w.append(r);
+    if (const auto* c = std::get_if<journal::CommandRecord>(&r))
+      while (next_checkpoint < j.checkpoints.size() && j.checkpoints[next_checkpoint].seq == c->seq)
+        w.append_checkpoint(j.checkpoints[next_checkpoint++]);
+  }
+  w.close();
 }
 
 /// A small deterministic generator (64-bit LCG) for sessions that do not
@@ -161,5 +162,92 @@ class Lcg {
  private:
   uint64_t x_;
 };
+
+/// Free points, lines, a plane, circles, two cylinders and their
+/// intersection curve with a point, frame and curvature on it, a helix.
+inline const char* const kSceneCommands[] = {
+    R"({"op":"point","id":"X0","at":[-3,0,0]})",
+    R"({"op":"point","id":"X1","at":[3,0,0]})",
+    R"({"op":"point","id":"Z0","at":[0,0,-3]})",
+    R"({"op":"point","id":"Z1","at":[0,0,3]})",
+    R"({"op":"cylinder","id":"cx","axis":["X0","X1"],"radius":1.0})",
+    R"({"op":"cylinder","id":"cz","axis":["Z0","Z1"],"radius":0.5})",
+    R"({"op":"intersect","id":"i","of":["cx","cz"],"index":2})",
+    R"({"op":"point_on","id":"P","object":"i","near":[0.46,0.19,0.98]})",
+    R"({"op":"frenet_frame","id":"F","curve":"i","point":"P"})",
+    R"({"op":"curvature","id":"K","curve":"i","point":"P"})",
+    R"({"op":"point","id":"A","at":[0,0,0]})",
+    R"({"op":"point","id":"B","at":[0,0.5,1]})",
+    R"({"op":"point","id":"Q","at":[2,0,0]})",
+    R"({"op":"line","id":"ax","through":["A","B"]})",
+    R"({"op":"helix","id":"h","axis":"ax","point":"Q","parameter":0.5,"angle":360})",
+    R"({"op":"length","id":"L","of":"h"})",
+    R"({"op":"plane","id":"pl","through":["A","Q","B"]})",
+    R"({"op":"sphere","id":"s","center":"A","point":"Q"})",
+    R"({"op":"intersect","id":"c","of":["s","pl"]})",
+    R"({"op":"midpoint","id":"M","of":["Q","B"]})",
+};
+
+/// Records the scene, then `steps` commands drawn from moves of free points,
+/// sets, deletes, undo bursts and redos (rejected ones are not journaled, as
+/// in a live session), with pen samples and a selection event in between.
+/// A checkpoint every `checkpoint_every` commands if non-zero.
+inline void record_session(SessionRecorder& rec, int steps, uint64_t seed, int checkpoint_every = 0) {
+  auto maybe_checkpoint = [&] {
+    if (checkpoint_every > 0 && rec.seq() % checkpoint_every == 0) rec.checkpoint();
+  };
+  for (const char* c : kSceneCommands) {
+    EXPECT_TRUE(rec.command(std::string(c))) << c;
+    maybe_checkpoint();
+  }
+  test::Lcg rng(seed);
+  const char* const points[] = {"X0", "X1", "Z0", "Z1", "A", "B", "Q"};
+  const Vec3 home[] = {{-3, 0, 0}, {3, 0, 0}, {0, 0, -3}, {0, 0, 3}, {0, 0, 0}, {0, 0.5, 1}, {2, 0, 0}};
+  int drag = 0;
+  for (int step = 0; step < steps; ++step) {
+    rec.sample("pen0", Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0, 2)),
+               static_cast<int64_t>(rng.below(2)));
+    const std::size_t what = rng.below(12);
+    nlohmann::ordered_json cmd;
+    auto move = [&](std::size_t p) {
+      const Vec3 to = home[p] + Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+      return nlohmann::ordered_json{{"op", "move"}, {"id", points[p]}, {"to", {to.x(), to.y(), to.z()}}};
+    };
+    if (what < 4) {
+      cmd = move(rng.below(7));
+    } else if (what == 4) {
+      // A drag: its moves merge into one undo step, checkpoints in between.
+      const std::size_t p = rng.below(7), n = 1 + rng.below(4);
+      std::string token = "drag";  // (not "d" + to_string: GCC 12 -Wrestrict false positive)
+      token += std::to_string(++drag);
+      for (std::size_t k = 0; k + 1 < n; ++k) {
+        auto m = move(p);
+        m["drag"] = token;
+        if (rec.command(m)) maybe_checkpoint();
+      }
+      cmd = move(p);
+      cmd["drag"] = token;
+    } else if (what == 5) {
+      cmd = {{"op", "set"}, {"id", "cx"}, {"radius", rng.uniform(0.8, 1.2)}};
+    } else if (what == 6) {
+      cmd = {{"op", "set"}, {"id", "h"}, {"parameter", rng.uniform(0.2, 0.8)}};
+    } else if (what == 7) {
+      const char* const doomed[] = {"K", "L", "M", "P", "c"};
+      cmd = {{"op", "delete"}, {"id", doomed[rng.below(5)]}};
+    } else if (what < 10) {
+      // A burst of undos, often reaching back past a checkpoint.
+      const std::size_t n = 1 + rng.below(5);
+      for (std::size_t k = 0; k + 1 < n; ++k) {
+        rec.command(std::string(R"({"op":"undo"})"));
+        maybe_checkpoint();
+      }
+      cmd = {{"op", "undo"}};
+    } else {
+      cmd = {{"op", "redo"}};
+    }
+    if (rec.command(cmd)) maybe_checkpoint();
+    if (step % 7 == 0) rec.event("selection", {{"user", 0}, {"ids", {"P"}}});
+  }
+}
 
 }  // namespace c3d::test

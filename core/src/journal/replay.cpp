@@ -1,5 +1,6 @@
 #include "c3d/core/journal/replay.h"
 
+#include <algorithm>
 #include <charconv>
 #include <limits>
 #include <sstream>
@@ -105,6 +106,10 @@ std::optional<int64_t> Replayer::target_seq() const {
 
 void Replayer::start() {
   started_ = true;
+  if (options_.verify) {
+    checkpoint_seqs_ = reader_.checkpoint_seqs();
+    std::sort(checkpoint_seqs_.begin(), checkpoint_seqs_.end());
+  }
   if (!options_.seek) return;
   const auto target = target_seq();
   if (!target) return;
@@ -225,13 +230,14 @@ bool Replayer::apply_command(std::size_t index, const CommandRecord& record) {
       }
       ++result_.verified;
     }
-    if (const auto cp = reader_.checkpoint_at_or_before(seq); cp && cp->seq == seq && cp->hash != actual) {
-      Divergence& d = diverge(Divergence::Reason::CheckpointMismatch);
-      d.expected = cp->hash;
-      d.actual = actual;
-      result_.next_index = index;
-      return false;
-    }
+    if (std::binary_search(checkpoint_seqs_.begin(), checkpoint_seqs_.end(), seq))
+      if (const auto cp = reader_.checkpoint_at_or_before(seq); cp && cp->seq == seq && cp->hash != actual) {
+        Divergence& d = diverge(Divergence::Reason::CheckpointMismatch);
+        d.expected = cp->hash;
+        d.actual = actual;
+        result_.next_index = index;
+        return false;
+      }
   }
   if (commands_) commands_(record, outcome);
   if (options_.until_seq && seq >= *options_.until_seq) {

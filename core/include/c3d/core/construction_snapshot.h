@@ -14,6 +14,7 @@
 // of the geometry's canonical description) that the rebuilt geometry must
 // match. Live objects are rebuilt at restore; geometry that only undo or redo
 // can bring back is rebuilt when prepare() sees that undo or redo coming.
+// Format and design: docs/journal.md "Checkpoints".
 #include <cstddef>
 #include <memory>
 #include <string>

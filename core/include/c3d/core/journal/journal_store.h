@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "c3d/core/errors.h"
 #include "c3d/core/journal/records.h"
@@ -34,6 +35,9 @@ class JournalWriter {
   virtual void append_checkpoint(const Checkpoint& checkpoint) = 0;
   /// Makes everything appended so far durable.
   virtual void flush() = 0;
+  /// Flushes and finishes the journal; nothing may be appended after it.
+  /// Throws what flushing throws (a destructor cannot report it).
+  virtual void close() { flush(); }
 };
 
 class JournalReader {
@@ -49,6 +53,9 @@ class JournalReader {
   virtual std::optional<Checkpoint> checkpoint_at_or_before(int64_t seq) const = 0;
   /// Index of the record holding command `seq`, if any.
   virtual std::optional<std::size_t> index_of_command(int64_t seq) const = 0;
+  /// The seqs of all checkpoints, ascending (for copying a journal). A reader
+  /// without checkpoints keeps the default.
+  virtual std::vector<int64_t> checkpoint_seqs() const { return {}; }
 };
 
 }  // namespace c3d::journal

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -135,6 +136,7 @@ class Replayer {
   EventSink events_;
   CommandSink commands_;
   std::unique_ptr<Pending> pending_;
+  std::vector<int64_t> checkpoint_seqs_;  // verify: the checkpoints to compare, ascending
   ReplayResult result_;
   bool started_ = false;
 };

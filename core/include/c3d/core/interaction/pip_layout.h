@@ -1,0 +1,146 @@
+#pragma once
+// The Personal Interaction Panel: its geometry and widgets in panel
+// coordinates (metres; the panel is the PIP device's xy plane, centred on the
+// device origin, x to the right, y up, +z out of the writing side), the
+// construction menu bar of the seed (figures 21-22) and one button per
+// operation of the registry, in its menu.
+//
+//   y = +0.12  +-----------------------------------------------+
+//              | help note                                     |
+//       0.08   +--+--+--------+--------+--------+--------+-----+
+//              |< |> | tab 1  | tab 2  | tab 3  | tab 4  |     |
+//       0.05   +--+--+--------+--------+--------+--------+ sys |
+//              | work area: the open menu's buttons,     | tem |
+//              | 4 columns; the Transform menu's sliders | but |
+//              | in its two bottom rows                  | tons|
+//      -0.09   +-----------------------------------------+-----+
+//              | status line                                   |
+//      -0.12   +-----------------------------------------------+
+//            x = -0.17                                  0.11  0.17
+//
+// Widget names (used in UI events and by tests): "menu_left", "menu_right",
+// "tab:<menu>", "op:<operation>" (and "op:<operation>:<choice>" for a choice
+// of a named field such as project's "xy"), "sys:<button>", "slider:<field>".
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "c3d/core/operation_registry.h"
+#include "c3d/core/vec.h"
+
+namespace c3d::interaction {
+
+struct Rect {
+  double x0, y0, x1, y1;
+  /// Half-open: [x0, x1) x [y0, y1).
+  bool contains(double x, double y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+  Vec2 center() const { return {(x0 + x1) / 2, (y0 + y1) / 2}; }
+};
+
+/// Panel size and the slab above it in which the pen counts as being at the PIP.
+struct PanelGeometry {
+  static constexpr double kHalfWidth = 0.17, kHalfHeight = 0.12;  // metres
+  static constexpr double kBelow = 0.01, kAbove = 0.03;  // slab: -kBelow <= z <= kAbove
+  static constexpr Rect kHelp{-0.17, 0.08, 0.17, 0.12};
+  static constexpr Rect kMenuBar{-0.17, 0.05, 0.11, 0.08};
+  static constexpr Rect kWork{-0.17, -0.09, 0.11, 0.05};
+  static constexpr Rect kSystem{0.11, -0.09, 0.17, 0.08};
+  static constexpr Rect kStatus{-0.17, -0.12, 0.17, -0.09};
+  static constexpr int kVisibleMenus = 4;
+  static constexpr int kWorkColumns = 4, kWorkRows = 5;
+  static constexpr int kSystemColumns = 2;
+};
+
+enum class WidgetType : uint8_t { MenuLeft, MenuRight, MenuTab, OpButton, SystemButton, Slider };
+
+/// The system buttons (right column), in layout order.
+enum class SystemButton : uint8_t {
+  Point,        // toggle point mode
+  Frenet,       // toggle the Frenet frame of the selected curve and point
+  Undo,
+  Redo,
+  Delete,       // delete the selected objects
+  Deselect,     // clear the selection
+  Row,          // end a row of the selection (grids of points)
+  NextPart,     // set index + 1 of the selected object (intersection part, common tangent)
+  LayerPrev,    // active layer - 1
+  LayerNext,    // active layer + 1
+  LayerHide,    // hide / show the active layer in this user's view
+  LayerAssign,  // move the selected objects to the active layer
+};
+inline constexpr int kSystemButtonCount = 12;
+std::string_view system_button_name(SystemButton b);  // "point", "frenet", ...
+
+/// A slider of the Transform menu: it sets the field of its name of a
+/// selected object that has one (`set`, live while dragged), and gives the
+/// value of that field to new objects. Values are integer steps: value =
+/// step * numerator / denominator, step in [min_step, max_step].
+struct SliderSpec {
+  std::string field;  // "parameter", "angle"
+  int64_t min_step, max_step, initial_step;
+  double numerator, denominator;
+  std::string unit;
+  double value(int64_t step) const { return static_cast<double>(step) * numerator / denominator; }
+  /// The step nearest to a value (clamped to the range).
+  int64_t step_of(double value) const;
+};
+/// parameter: -0.100 .. 0.100 m/rad in steps of 0.001 (initial 0.020);
+/// angle: 15 .. 1440 degrees in steps of 15 (initial 360).
+const std::vector<SliderSpec>& slider_specs();
+
+struct Widget {
+  WidgetType type;
+  std::string name;  // see above
+  Rect rect;
+  std::optional<Menu> menu;               // MenuTab
+  const OperationSpec* op = nullptr;      // OpButton
+  std::optional<std::string> choice;      // OpButton with a named choice ("xy")
+  std::optional<SystemButton> system;     // SystemButton
+  const SliderSpec* slider = nullptr;     // Slider
+  std::string label;                      // text on the widget
+};
+
+/// One button of a menu: an operation, possibly with a choice of its named field.
+struct OpButton {
+  const OperationSpec* op;
+  std::optional<std::string> choice;
+  std::string name;  // "op:circle", "op:project:xy"
+};
+
+class PipLayout {
+ public:
+  explicit PipLayout(const OperationRegistry& registry = OperationRegistry::builtin());
+
+  /// The menu bar's cycle: the seed's 2D, 3D, Construct, Intersect, Transform,
+  /// Diffgeo, then every other menu of the registry that has operations
+  /// (Measure), in enum order. Points (built in point mode) and Edit (the
+  /// system buttons) are not on the bar.
+  const std::vector<Menu>& bar() const { return bar_; }
+  /// The four menus visible at scroll offset k: bar[(k + i) mod n], i = 0..3.
+  std::vector<Menu> visible_menus(int offset) const;
+  /// Offset after the left (items shift right) or right (items shift left) arrow.
+  int scrolled(int offset, bool right_arrow) const;
+  /// The buttons of a menu: its operations in registry order, each followed
+  /// by one button per choice of a named field (RefOrName with choices).
+  const std::vector<OpButton>& buttons(Menu m) const;
+  /// Whether the menu shows the sliders (the menu holds an operation with a
+  /// settable field named like a slider: Transform).
+  bool shows_sliders(Menu m) const;
+
+  /// Every widget on the panel at this scroll offset with this menu open.
+  std::vector<Widget> widgets(int offset, std::optional<Menu> open) const;
+
+  const OperationRegistry& registry() const { return registry_; }
+
+ private:
+  const OperationRegistry& registry_;
+  std::vector<Menu> bar_;
+  std::vector<std::vector<OpButton>> buttons_;  // by Menu
+};
+
+/// Help note of a widget (the text shown at the top of the PIP while the pen
+/// is over it): for an operation its name, its help and the inputs to select.
+std::string help_note(const Widget& w);
+
+}  // namespace c3d::interaction

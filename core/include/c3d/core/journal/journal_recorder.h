@@ -1,0 +1,116 @@
+#pragma once
+// Recording without stalling the frame (docs/journal.md "Recording"): the
+// caller's thread puts records into a bounded in-memory queue; a writer
+// thread drains it into a JournalWriter in batched transactions, every
+// `batch_interval` or every `batch_records` records, whichever comes first.
+//
+// When the queue is full: a sample is dropped (or, with FullPolicy::Block,
+// waited for) and counted; a command, event or checkpoint always waits for
+// room, so none is ever lost. Samples that fail validate_sample are refused
+// and counted. Every loss is journaled: before the next accepted record the
+// recorder appends a "journal_loss" record {"dropped": n, "invalid": m} at
+// that record's time. The recorder never reads a clock for anything it
+// stores; the clock only decides when a batch is committed.
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "c3d/core/journal/journal_store.h"
+
+namespace c3d::journal {
+
+/// The key of the record that says how many samples were lost.
+inline constexpr const char* kLossEventKey = "journal_loss";
+
+enum class FullPolicy {
+  DropSamples,  // the live runtime: the frame thread never waits for a sample
+  Block,        // copies and benchmarks: wait for room, lose nothing
+};
+
+struct RecorderOptions {
+  /// Records the queue holds at most. Samples may use all but a reserve of
+  /// max(16, capacity / 16) that keeps room for commands and loss records.
+  std::size_t queue_capacity = 16384;
+  std::chrono::milliseconds batch_interval{20};
+  std::size_t batch_records = 1000;
+  FullPolicy samples_when_full = FullPolicy::DropSamples;
+  /// Called on the writer thread after each commit with the number of
+  /// records committed so far (monitoring, tests).
+  std::function<void(std::size_t committed)> on_commit;
+};
+
+struct RecorderStats {
+  uint64_t accepted = 0;         // records queued (loss records included)
+  uint64_t dropped_samples = 0;  // refused: the queue was full
+  uint64_t invalid_samples = 0;  // refused by validate_sample
+  uint64_t committed = 0;        // records committed to the journal
+  uint64_t batches = 0;          // transactions committed
+  std::size_t max_queue_depth = 0;
+};
+
+class Recorder {
+ public:
+  /// Writes `header` (on this thread), then starts the writer thread.
+  Recorder(std::unique_ptr<JournalWriter> writer, const SessionHeader& header,
+           RecorderOptions options = {});
+  /// close(), with errors swallowed.
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// Queues a sample; false when it was dropped (queue full, writer failed)
+  /// or refused (invalid). Never blocks under FullPolicy::DropSamples.
+  bool record_sample(Sample sample);
+  /// Queue a command (seq 0: the next one), event or checkpoint, waiting for
+  /// room if the queue is full. Throw JournalError for an invalid record
+  /// (nothing is queued) or when the writer has failed.
+  void record_command(CommandRecord command);
+  void record_event(EventRecord event);
+  void record_checkpoint(Checkpoint checkpoint);
+  /// Dispatches by kind (a refused sample is counted, as in record_sample).
+  void record(const Record& record);
+
+  /// Waits until everything queued so far is committed.
+  void flush();
+  /// Journals any pending loss, drains the queue, commits and closes the
+  /// writer. Throws the writer's error, if it failed. Idempotent.
+  void close();
+
+  RecorderStats stats() const;
+
+ private:
+  void run();
+  /// Under the lock: pushes a pending loss record (at time t), then `r`.
+  void push_locked(Record&& r);
+  void wait_for_room(std::unique_lock<std::mutex>& lock);
+  void throw_if_failed_locked() const;
+
+  std::unique_ptr<JournalWriter> writer_;
+  RecorderOptions options_;
+  std::size_t sample_limit_;
+
+  mutable std::mutex mu_;
+  std::condition_variable work_;   // the writer waits for a batch
+  std::condition_variable room_;   // producers wait for room
+  std::condition_variable done_;   // flush() waits for commits
+  std::vector<Record> queue_;
+  std::vector<Checkpoint> checkpoints_;
+  uint64_t dropped_pending_ = 0, invalid_pending_ = 0;
+  int64_t next_seq_ = 1;
+  double last_t_ = 0;
+  bool flush_requested_ = false, stop_ = false, closed_ = false;
+  std::string error_;
+  RecorderStats stats_;
+  uint64_t queued_ = 0;  // records and checkpoints queued, for flush()
+  uint64_t written_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace c3d::journal

@@ -1,0 +1,132 @@
+#pragma once
+// Internal: the interaction layer's state and its handlers, shared by
+// interaction_layer.cpp (routing, commands, events), pen_input.cpp (the pen
+// in the scene) and pip_input.cpp (the pen at the PIP).
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "c3d/core/interaction/input_mapping.h"
+#include "c3d/core/interaction/interaction_layer.h"
+
+namespace c3d::interaction::detail {
+
+using nlohmann::ordered_json;
+
+struct UserState {
+  int64_t user = 0;
+  std::optional<Pose> pen, pip, hmd;
+  int64_t buttons = 0;
+  bool point_mode = false;
+  std::vector<std::string> selection;
+  std::vector<std::size_t> row_ends;
+  std::optional<std::string> highlight;
+
+  enum class Press { None, Scene, Pip, Slider, Consumed };
+  Press press = Press::None;
+  Vec3 press_tip = Vec3::Zero();
+  std::optional<std::string> press_target;
+  bool press_movable = false;
+  Vec3 press_point = Vec3::Zero();
+  bool dragging = false;
+  std::string drag_token;
+  int64_t drags = 0;
+  std::optional<Vec3> last_to;
+  const SliderSpec* slider = nullptr;
+
+  int menu_offset = 0;
+  std::optional<Menu> open_menu;
+  std::vector<Widget> widgets;
+  bool widgets_valid = false;
+  bool at_pip = false;
+  std::string hovered;
+  std::string help;
+  std::string preview_key;
+  bool preview_shown = false;
+
+  std::map<std::string, double, std::less<>> slider_values;
+  std::map<std::string, int64_t, std::less<>> slider_steps;
+  int64_t active_layer = 0;
+  std::vector<int64_t> hidden_layers;  // ascending
+  double last_gaze = -std::numeric_limits<double>::infinity();
+  std::string status;
+  bool status_error = false;
+  std::optional<DesktopRig> rig;
+};
+
+/// A number for the status line: shortest round-trip form, at most 6 significant digits.
+std::string format_number(double v);
+ordered_json vec_json(const Vec3& v);
+
+}  // namespace c3d::interaction::detail
+
+namespace c3d::interaction {
+
+struct InteractionLayer::Impl {
+  using UserState = detail::UserState;
+  using ordered_json = detail::ordered_json;
+
+  Construction& c;
+  InteractionOptions opt;
+  PipLayout layout;
+  PickIndex index;
+  std::map<int64_t, UserState> users;  // ordered: deterministic iteration
+  double last_t = -std::numeric_limits<double>::infinity();
+  int64_t issued = 0;
+
+  Impl(Construction& construction, InteractionOptions o);
+
+  UserState& user(int64_t id);
+
+  // --- output (interaction_layer.cpp)
+  void emit(LayerOutput& out, double t, const char* key, ordered_json data) const;
+  void set_status(LayerOutput& out, double t, UserState& u, std::string text, bool error) const;
+  /// Applies a command for user u; on rejection puts the kernel's message on
+  /// u's status line and returns nullopt.
+  std::optional<CommandOutcome> apply(LayerOutput& out, double t, UserState& u, ordered_json cmd);
+  /// "user" and "layer" of a creating command.
+  void add_attributes(const UserState& u, ordered_json& cmd) const;
+  /// After a command: every user's selection, highlight and drag drop objects
+  /// that are gone.
+  void prune(LayerOutput& out, double t);
+  void emit_selection(LayerOutput& out, double t, UserState& u);
+  void set_highlight(LayerOutput& out, double t, UserState& u, std::optional<std::string> id);
+  void clear_selection(LayerOutput& out, double t, UserState& u);
+  std::vector<SelectedObject> selected_objects(const UserState& u) const;
+  /// The sliders take the values of the first selected object that has their field.
+  void sliders_from_selection(LayerOutput& out, double t, UserState& u);
+  PickFilter filter(const UserState& u) const;
+  std::string describe_created(const CommandOutcome& o) const;
+
+  // --- the pen in the scene (pen_input.cpp)
+  void on_pen(LayerOutput& out, double t, UserState& u, const Pose& pose, int64_t buttons);
+  void scene_hover(LayerOutput& out, double t, UserState& u, const Vec3& tip);
+  void scene_press(LayerOutput& out, double t, UserState& u, const Vec3& tip);
+  void scene_hold(LayerOutput& out, double t, UserState& u, const Vec3& tip);
+  void scene_release(LayerOutput& out, double t, UserState& u);
+  void create_point(LayerOutput& out, double t, UserState& u, const Vec3& tip);
+  void toggle_selection(LayerOutput& out, double t, UserState& u, const std::string& id);
+
+  // --- the pen at the PIP (pip_input.cpp)
+  /// The tip in panel coordinates if it is in the slab over u's panel.
+  std::optional<Vec3> at_panel(const UserState& u, const Vec3& tip) const;
+  const std::vector<Widget>& widgets_of(UserState& u) const;
+  const Widget* widget_at(UserState& u, const Vec3& panel) const;
+  void pip_hover(LayerOutput& out, double t, UserState& u, const Vec3& panel);
+  void leave_pip(LayerOutput& out, double t, UserState& u);
+  void pip_press(LayerOutput& out, double t, UserState& u, const Vec3& panel);
+  void press_op(LayerOutput& out, double t, UserState& u, const Widget& w);
+  void press_system(LayerOutput& out, double t, UserState& u, SystemButton b);
+  void press_frenet(LayerOutput& out, double t, UserState& u);
+  void slider_to(LayerOutput& out, double t, UserState& u, const Vec3& panel);
+  void update_preview(LayerOutput& out, double t, UserState& u, const Widget* w);
+  void clear_preview(LayerOutput& out, double t, UserState& u);
+  void emit_menu(LayerOutput& out, double t, UserState& u);
+  MappingInput mapping_input(const UserState& u, const std::optional<std::string>& choice) const;
+};
+
+}  // namespace c3d::interaction

@@ -1,0 +1,234 @@
+#include "sqlite_sample_codec.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <sqlite3.h>
+
+#include "c3d/core/journal/journal_store.h"
+
+namespace c3d::journal::sqlite {
+
+namespace {
+
+enum : unsigned char {
+  kIdxDelta = 0x01,    // the record index is not the previous one + 1: varint delta follows
+  kRawTime = 0x02,     // t is a raw double, not a nanosecond delta
+  kButtons = 0x04,     // the button mask is not 0: varint follows
+  kAllFloat = 0x08,    // all seven pose values are floats
+  kAllDouble = 0x10,   // all seven are doubles (neither: a mask byte says which are floats)
+  kReserved = 0xE0,
+};
+
+constexpr double kMaxNsTime = 9.0e6;  // seconds; |ns| stays below 2^53
+constexpr int64_t kMaxNs = int64_t{1} << 53;
+
+void put_varint(std::string& out, uint64_t v) {
+  while (v >= 0x80) {
+    out.push_back(static_cast<char>((v & 0x7F) | 0x80));
+    v >>= 7;
+  }
+  out.push_back(static_cast<char>(v));
+}
+uint64_t zigzag(int64_t v) { return (static_cast<uint64_t>(v) << 1) ^ static_cast<uint64_t>(v >> 63); }
+int64_t unzigzag(uint64_t v) { return static_cast<int64_t>(v >> 1) ^ -static_cast<int64_t>(v & 1); }
+
+void put_le(std::string& out, uint64_t bits, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>(bits >> (8 * i)));
+}
+uint64_t bits_of(double d) {
+  uint64_t b;
+  std::memcpy(&b, &d, 8);
+  return b;
+}
+double double_of(uint64_t b) {
+  double d;
+  std::memcpy(&d, &b, 8);
+  return d;
+}
+/// Whether the double is exactly a float, decided on its bits alone (GCC 12's
+/// SLP vectorizer was seen to fold (double)(float)x back to x, so no float
+/// round trip is trusted); if so, the float's bits.
+bool is_float(double d, uint32_t& fbits) {
+  const uint64_t b = bits_of(d);
+  const uint64_t sign = b >> 63;
+  const int e = static_cast<int>((b >> 52) & 0x7FF);
+  const uint64_t m = b & ((uint64_t{1} << 52) - 1);
+  if (e == 0 && m == 0) {  // +-0
+    fbits = static_cast<uint32_t>(sign << 31);
+    return true;
+  }
+  if (e == 0 || e == 0x7FF) return false;  // double subnormals, inf, NaN: kept as doubles
+  const int E = e - 1023;
+  if (E >= -126 && E <= 127) {  // a normal float: 23 mantissa bits
+    if (m & ((uint64_t{1} << 29) - 1)) return false;
+    fbits = static_cast<uint32_t>((sign << 31) | (static_cast<uint64_t>(E + 127) << 23) | (m >> 29));
+    return true;
+  }
+  if (E >= -149 && E < -126) {  // a subnormal float: the bits below 2^-149 must be 0
+    const int kept = E + 149;  // mantissa bits at or above 2^-149
+    if (m & ((uint64_t{1} << (52 - kept)) - 1)) return false;
+    const uint64_t significand = (uint64_t{1} << 52) | m;  // 1.m
+    fbits = static_cast<uint32_t>((sign << 31) | (significand >> (52 - kept)));
+    return true;
+  }
+  return false;
+}
+/// t == ns / 1e9 exactly (bit for bit, so -0 and everything else not exact
+/// stays raw).
+bool time_as_ns(double t, int64_t& ns) {
+  if (!(std::abs(t) < kMaxNsTime)) return false;
+  ns = std::llround(t * 1e9);
+  return bits_of(static_cast<double>(ns) / 1e9) == bits_of(t);
+}
+
+class Cursor {
+ public:
+  Cursor(std::string_view d, int64_t first) : d_(d), first_(first) {}
+  bool done() const { return p_ == d_.size(); }
+  [[noreturn]] void corrupt(const std::string& why) const {
+    throw JournalError("the journal is corrupt: the sample chunk at record " +
+                           std::to_string(first_) + " " + why,
+                       SQLITE_CORRUPT);
+  }
+  unsigned char byte() {
+    if (p_ >= d_.size()) corrupt("ends early");
+    return static_cast<unsigned char>(d_[p_++]);
+  }
+  uint64_t varint() {
+    uint64_t v = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+      const unsigned char b = byte();
+      if (shift == 63 && b > 1) corrupt("has an oversized number");
+      v |= static_cast<uint64_t>(b & 0x7F) << shift;
+      if (!(b & 0x80)) return v;
+    }
+    corrupt("has an oversized number");
+  }
+  uint64_t le(int bytes) {
+    if (d_.size() - p_ < static_cast<std::size_t>(bytes)) corrupt("ends early");
+    uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(static_cast<unsigned char>(d_[p_ + i])) << (8 * i);
+    p_ += bytes;
+    return v;
+  }
+
+ private:
+  std::string_view d_;
+  std::size_t p_ = 0;
+  int64_t first_;
+};
+
+}  // namespace
+
+void ChunkEncoder::clear() {
+  data_.clear();
+  count_ = 0;
+  first_ = last_ = 0;
+  prev_ns_ = 0;
+}
+
+void ChunkEncoder::add(uint64_t idx, int64_t device, const Sample& s, const unsigned char* tag) {
+  if (count_ == 0) {
+    first_ = idx;
+    last_ = idx - 1;
+  }
+  const uint64_t delta = idx - last_;
+  const double values[7] = {s.pos.x(), s.pos.y(), s.pos.z(), s.rot[0], s.rot[1], s.rot[2], s.rot[3]};
+  uint32_t fbits[7];
+  unsigned char mask = 0;
+  for (int k = 0; k < 7; ++k)
+    if (is_float(values[k], fbits[k])) mask |= static_cast<unsigned char>(1u << k);
+  int64_t ns = 0;
+  const bool ns_time = time_as_ns(s.t, ns);
+  unsigned char flags = 0;
+  if (delta != 1) flags |= kIdxDelta;
+  if (!ns_time) flags |= kRawTime;
+  if (s.buttons != 0) flags |= kButtons;
+  if (mask == 0x7F) flags |= kAllFloat;
+  else if (mask == 0) flags |= kAllDouble;
+
+  data_.push_back(static_cast<char>(flags));
+  put_varint(data_, static_cast<uint64_t>(device));
+  if (flags & kIdxDelta) put_varint(data_, delta);
+  if (ns_time) {
+    put_varint(data_, zigzag(ns - prev_ns_));
+    prev_ns_ = ns;
+  } else {
+    put_le(data_, bits_of(s.t), 8);
+  }
+  if (flags & kButtons) put_varint(data_, static_cast<uint64_t>(s.buttons));
+  if (!(flags & (kAllFloat | kAllDouble))) data_.push_back(static_cast<char>(mask));
+  for (int k = 0; k < 7; ++k) {
+    if (mask & (1u << k)) put_le(data_, fbits[k], 4);
+    else put_le(data_, bits_of(values[k]), 8);
+  }
+  data_.append(reinterpret_cast<const char*>(tag), kSampleTagBytes);
+  last_ = idx;
+  ++count_;
+}
+
+void decode_chunk(std::string_view data, int64_t first_idx, int64_t last_idx, int64_t count,
+                  std::vector<ChunkSample>& out) {
+  out.clear();
+  Cursor c(data, first_idx);
+  if (first_idx < 0 || last_idx < first_idx) c.corrupt("has an invalid index range");
+  if (count < 1 || count > kMaxChunkSamples || count - 1 > last_idx - first_idx)
+    c.corrupt("has an invalid sample count");
+  // Each sample takes at least 1 + 1 + 1 + 7 * 4 + 4 bytes: refuse a count the
+  // data cannot hold before reserving anything.
+  if (static_cast<uint64_t>(count) > data.size() / 35) c.corrupt("is shorter than its count says");
+  out.reserve(static_cast<std::size_t>(count));
+  uint64_t prev = static_cast<uint64_t>(first_idx) - 1;
+  int64_t prev_ns = 0;
+  for (int64_t i = 0; i < count; ++i) {
+    ChunkSample s;
+    const unsigned char flags = c.byte();
+    if ((flags & kReserved) || ((flags & kAllFloat) && (flags & kAllDouble)))
+      c.corrupt("has an invalid flags byte");
+    const uint64_t device = c.varint();
+    if (device > static_cast<uint64_t>(INT32_MAX)) c.corrupt("has an invalid device id");
+    s.device = static_cast<int64_t>(device);
+    const uint64_t delta = (flags & kIdxDelta) ? c.varint() : 1;
+    if (delta == 0 || delta > static_cast<uint64_t>(last_idx - first_idx) + 1)
+      c.corrupt("has an invalid record index");
+    s.idx = prev + delta;
+    if (s.idx > static_cast<uint64_t>(last_idx)) c.corrupt("has a record index past its end");
+    if (i == 0 && s.idx != static_cast<uint64_t>(first_idx)) c.corrupt("does not start at its first record");
+    prev = s.idx;
+    if (flags & kRawTime) {
+      s.t = double_of(c.le(8));
+    } else {
+      const int64_t ns = prev_ns + unzigzag(c.varint());
+      if (ns <= -kMaxNs || ns >= kMaxNs) c.corrupt("has an invalid time");
+      prev_ns = ns;
+      s.t = static_cast<double>(ns) / 1e9;
+    }
+    if (flags & kButtons) {
+      const uint64_t b = c.varint();
+      if (b == 0 || b > static_cast<uint64_t>(INT64_MAX)) c.corrupt("has an invalid button mask");
+      s.buttons = static_cast<int64_t>(b);
+    }
+    unsigned char mask = (flags & kAllFloat) ? 0x7F : 0;
+    if (!(flags & (kAllFloat | kAllDouble))) {
+      mask = c.byte();
+      if (mask == 0 || mask >= 0x7F) c.corrupt("has an invalid value mask");
+    }
+    for (int k = 0; k < 7; ++k) {
+      if (mask & (1u << k)) {
+        const uint32_t fb = static_cast<uint32_t>(c.le(4));
+        float f;
+        std::memcpy(&f, &fb, 4);
+        s.pose[k] = f;
+      } else {
+        s.pose[k] = double_of(c.le(8));
+      }
+    }
+    for (auto& b : s.tag) b = c.byte();
+    out.push_back(s);
+  }
+  if (prev != static_cast<uint64_t>(last_idx)) c.corrupt("does not end at its last record");
+  if (!c.done()) c.corrupt("has bytes after its last sample");
+}
+
+}  // namespace c3d::journal::sqlite
