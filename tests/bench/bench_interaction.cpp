@@ -14,11 +14,12 @@
 //   * BM_DragSample[NoHash]: one sample of a drag of a free point with ten
 //     dependents: a move command (one undo step) with or without the state
 //     hash of the 200-object construction in its record;
+//   * BM_StateHashScene: the state hash of the 200-object scene;
 //   * BM_IndexSyncUnchanged, BM_IndexBuild: the index's per-sample check and
 //     building all 200 proxies.
 // The scene and the paths are deterministic (closed-form sequences).
 //
-// Run: build/bin/c3d_bench --benchmark_filter='BM_(PenSample|PickBruteForce|HmdSample|DragSample|IndexSync|IndexBuild)'
+// Run: build/bin/c3d_bench --benchmark_filter='BM_(PenSample|PickBruteForce|HmdSample|DragSample|StateHashScene|IndexSync|IndexBuild)'
 //        --benchmark_min_time=0.5 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -33,6 +34,7 @@
 #include "c3d/core/construction.h"
 #include "c3d/core/interaction/interaction_layer.h"
 #include "c3d/core/interaction/picking.h"
+#include "c3d/core/state_hash.h"
 
 namespace {
 
@@ -244,6 +246,15 @@ void BM_DragSample(benchmark::State& state) { drag(state, true); }
 void BM_DragSampleNoHash(benchmark::State& state) { drag(state, false); }
 BENCHMARK(BM_DragSample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DragSampleNoHash)->Unit(benchmark::kMicrosecond);
+
+/// The state hash of the scene alone (what a drag sample with hashes adds).
+void BM_StateHashScene(benchmark::State& state) {
+  Construction c;
+  build_scene(c);
+  for (auto _ : state) benchmark::DoNotOptimize(state_hash(c));
+  state.counters["bytes"] = double(canonical_serialization(c).size());
+}
+BENCHMARK(BM_StateHashScene)->Unit(benchmark::kMicrosecond);
 
 void BM_IndexSyncUnchanged(benchmark::State& state) {
   Construction c;

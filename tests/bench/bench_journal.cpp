@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -160,47 +161,82 @@ void BM_JournalWriterAppend(benchmark::State& state) {
 }
 BENCHMARK(BM_JournalWriterAppend)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
 
+/// Calls `enqueue(i)` for the first `n` samples in frames of 9 (3 users' hmd,
+/// pen, pip) paced at `rate` frames per second, busy-waiting between frames;
+/// returns each call's duration in nanoseconds.
+template <class F>
+std::vector<double> paced_latencies(std::size_t n, double rate, F&& enqueue) {
+  using clock = std::chrono::steady_clock;
+  std::vector<double> ns;
+  ns.reserve(n);
+  const auto start = clock::now();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % 9 == 0)
+      while (clock::now() < start + std::chrono::duration<double>(static_cast<double>(i / 9) / rate)) {
+      }
+    const auto t0 = clock::now();
+    enqueue(i);
+    const auto t1 = clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  return ns;
+}
+
+void report_quantiles(benchmark::State& state, std::vector<double> ns) {
+  std::sort(ns.begin(), ns.end());
+  auto q = [&](double p) { return ns[std::min(ns.size() - 1, static_cast<std::size_t>(p * ns.size()))]; };
+  state.counters["p50_ns"] = q(0.50);
+  state.counters["p90_ns"] = q(0.90);
+  state.counters["p99_ns"] = q(0.99);
+  state.counters["p999_ns"] = q(0.999);
+  state.counters["max_ns"] = ns.back();
+  state.counters["samples"] = static_cast<double>(ns.size());
+}
+
 /// Latency of record_sample() on the producing thread, at the default
-/// settings, while the writer thread commits: frames of 9 samples (3 users'
-/// hmd, pen, pip) paced at `rate` frames per second (120 is live; 1200 is ten
-/// times live, so that a run holds enough samples for a p99.9).
+/// settings, while the writer thread commits, for frames paced at range(0)
+/// frames per second (120 is live; 1200 is ten times live).
 void BM_JournalEnqueueLatency(benchmark::State& state) {
   const double rate = static_cast<double>(state.range(0));
   const auto& rows = samples();
   const std::size_t n = std::min<std::size_t>(rows.size(), static_cast<std::size_t>(rate * 9 * 4));
   std::vector<double> ns;
-  ns.reserve(n);
   uint64_t dropped = 0;
   for (auto _ : state) {
     const std::string path = temp_path("latency.sqlite");
     {
       Recorder rec(std::make_unique<SqliteJournalWriter>(path), SessionHeader{});
-      using clock = std::chrono::steady_clock;
-      const auto start = clock::now();
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i % 9 == 0)
-          while (clock::now() < start + std::chrono::duration<double>(static_cast<double>(i / 9) / rate)) {
-          }
-        const auto t0 = clock::now();
-        rec.record_sample(rows[i]);
-        const auto t1 = clock::now();
-        ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-      }
+      ns = paced_latencies(n, rate, [&](std::size_t i) { rec.record_sample(rows[i]); });
       rec.close();
       dropped = rec.stats().dropped_samples;
     }
     remove_journal(path);
   }
-  std::sort(ns.begin(), ns.end());
-  auto q = [&](double p) { return ns[std::min(ns.size() - 1, static_cast<std::size_t>(p * ns.size()))]; };
-  state.counters["p50_ns"] = q(0.50);
-  state.counters["p99_ns"] = q(0.99);
-  state.counters["p999_ns"] = q(0.999);
-  state.counters["max_ns"] = ns.back();
-  state.counters["samples"] = static_cast<double>(ns.size());
+  report_quantiles(state, ns);
   state.counters["dropped"] = static_cast<double>(dropped);
 }
 BENCHMARK(BM_JournalEnqueueLatency)->Arg(120)->Arg(1200)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The floor for the same pacing: a copy of the sample pushed under a mutex
+/// into a reserved vector, no other thread. On this VM the first call after
+/// an idle frame runs cold (caches, TLB) whatever it does.
+void BM_JournalEnqueueLatencyFloor(benchmark::State& state) {
+  const double rate = static_cast<double>(state.range(0));
+  const auto& rows = samples();
+  const std::size_t n = std::min<std::size_t>(rows.size(), static_cast<std::size_t>(rate * 9 * 4));
+  std::vector<double> ns;
+  for (auto _ : state) {
+    std::mutex mu;
+    std::vector<Record> queue;
+    queue.reserve(n);
+    ns = paced_latencies(n, rate, [&](std::size_t i) {
+      std::lock_guard lock(mu);
+      queue.push_back(rows[i]);
+    });
+  }
+  report_quantiles(state, ns);
+}
+BENCHMARK(BM_JournalEnqueueLatencyFloor)->Arg(120)->Arg(1200)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Bytes per sample on disk for a 10-minute session of 3 users at 120 Hz
 /// (648,000 samples, a command every 0.25 s), closed. range(0): 1 float

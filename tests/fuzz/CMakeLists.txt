@@ -45,7 +45,7 @@ else()
   foreach(t ${C3D_FUZZ_TARGETS})
     c3d_add_executable(${t} ${t}.cpp corpus_driver.cpp)
     target_link_libraries(${t} PRIVATE c3d::core)
-    add_test(NAME ${t} COMMAND ${t} --mutations 20000 --seed 1
+    add_test(NAME ${t} COMMAND ${t} --mutations 50000 --seed 1
                                ${C3D_FUZZ_CORPUS}/${C3D_FUZZ_CORPUS_${t}})
     set_tests_properties(${t} PROPERTIES LABELS long TIMEOUT 600)
   endforeach()

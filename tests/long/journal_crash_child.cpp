@@ -1,9 +1,11 @@
 // The recording process of the crash tests: records a live-like session
 // (three users' hmd, pen and pip at 120 Hz, a command every 0.25 s) into
 // the journal PATH with the Recorder at its default settings, until it is
-// killed. On file descriptor FD it writes 8-byte little-endian messages: the
-// session's start (steady-clock nanoseconds, once the header is committed),
-// then the number of committed records after every commit.
+// killed. On file descriptor FD it writes messages of two 8-byte little-endian
+// numbers, a kind and a value: 1, the session's start (steady-clock
+// nanoseconds, once the header is committed); 2, the number of committed
+// records after every commit; 3, the time (ns) of the last sample of every
+// frame, once the frame is queued.
 //
 //   journal_crash_child PATH FD
 #include <unistd.h>
@@ -22,10 +24,11 @@
 
 namespace {
 
-void send(int fd, uint64_t v) {
-  unsigned char b[8];
-  for (int i = 0; i < 8; ++i) b[i] = static_cast<unsigned char>(v >> (8 * i));
-  if (::write(fd, b, 8) != 8) std::_Exit(3);
+void send(int fd, uint64_t kind, uint64_t v) {
+  unsigned char b[16];
+  for (int i = 0; i < 8; ++i) b[i] = static_cast<unsigned char>(kind >> (8 * i));
+  for (int i = 0; i < 8; ++i) b[8 + i] = static_cast<unsigned char>(v >> (8 * i));
+  if (::write(fd, b, 16) != 16) std::_Exit(3);  // one atomic pipe write
 }
 
 }  // namespace
@@ -42,15 +45,17 @@ int main(int argc, char** argv) {
     SessionHeader header;
     header.fields = {{"users", 3}, {"purpose", "crash test"}};
     RecorderOptions options;
-    options.on_commit = [fd](std::size_t n) { send(fd, n); };
+    options.on_commit = [fd](std::size_t n) { send(fd, 2, n); };
     Recorder recorder(std::make_unique<SqliteJournalWriter>(argv[1]), header, options);
     const auto start = clock::now();
-    send(fd, static_cast<uint64_t>(
-                 std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count()));
+    send(fd, 1,
+         static_cast<uint64_t>(
+             std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count()));
     const char* names[] = {"hmd", "pen", "pip"};
     int64_t seq = 0;
     for (int64_t tick = 0;; ++tick) {
       std::this_thread::sleep_until(start + std::chrono::nanoseconds(tick * 8333333));
+      int64_t frame_ns = 0;
       for (int u = 0; u < 3; ++u) {
         for (int d = 0; d < 3; ++d) {
           const int64_t ns =
@@ -65,8 +70,10 @@ int main(int argc, char** argv) {
           s.rot = {static_cast<float>(std::cos(a / 2)), 0.0, static_cast<float>(std::sin(a / 2)), 0.0};
           s.buttons = d == 1 && tick % 60 < 20 ? 1 : 0;
           recorder.record_sample(std::move(s));
+          frame_ns = ns;
         }
       }
+      send(fd, 3, static_cast<uint64_t>(frame_ns));
       if (tick % 30 == 29) {
         CommandRecord c;
         c.t = static_cast<double>(

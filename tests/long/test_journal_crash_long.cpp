@@ -27,12 +27,13 @@ TEST(JournalCrashLong, SurvivesSigkillAtRandomMoments) {
     EXPECT_EQ(c.integrity, "ok");
     EXPECT_TRUE(c.verify.intact) << c.verify.message;
     EXPECT_GE(c.stored, c.reported);
-    const double lost = c.killed_at - c.last_t;
+    // Lost: the samples the process had queued after the last stored one.
+    const double lost = c.queued_t - c.last_t;
     worst = std::max(worst, lost);
     EXPECT_LE(lost, 0.1) << "lost " << lost << " s of samples";
-    std::printf("run %2d: killed at %.3f s, %zu records stored (%zu reported committed), last sample "
-                "%.3f s: %.1f ms lost\n",
-                run, c.killed_at, c.stored, c.reported, c.last_t, 1e3 * lost);
+    std::printf("run %2d: killed at %.3f s, %zu records stored (%zu reported committed), last "
+                "sample queued %.3f s, stored %.3f s: %.1f ms lost\n",
+                run, c.killed_at, c.stored, c.reported, c.queued_t, c.last_t, 1e3 * lost);
   }
   std::printf("worst loss: %.1f ms\n", 1e3 * worst);
 }

@@ -21,6 +21,7 @@ struct CrashOutcome {
   bool started = false;           // the child committed its header and said so
   std::size_t reported = 0;       // records the child had reported committed
   double killed_at = 0;           // session time of the SIGKILL, seconds
+  double queued_t = 0;            // time of the last sample the child reported queued
   std::string error;              // opening or reading failed: why
   std::string integrity;          // PRAGMA integrity_check
   journal::VerifyReport verify;
@@ -47,20 +48,22 @@ inline CrashOutcome record_and_kill(const std::string& path, int kill_after_ms) 
     ::_exit(127);
   }
   ::close(fds[1]);
-  auto read_u64 = [&](uint64_t& v) {
-    unsigned char b[8];
+  // A message: two 8-byte little-endian numbers, kind and value.
+  auto read_msg = [&](uint64_t& kind, uint64_t& v) {
+    unsigned char b[16];
     std::size_t got = 0;
-    while (got < 8) {
-      const ssize_t n = ::read(fds[0], b + got, 8 - got);
+    while (got < 16) {
+      const ssize_t n = ::read(fds[0], b + got, 16 - got);
       if (n <= 0) return false;
       got += static_cast<std::size_t>(n);
     }
-    v = 0;
-    for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(b[i]) << (8 * i);
+    kind = v = 0;
+    for (int i = 0; i < 8; ++i) kind |= static_cast<uint64_t>(b[i]) << (8 * i);
+    for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(b[8 + i]) << (8 * i);
     return true;
   };
-  uint64_t start_ns = 0;
-  out.started = read_u64(start_ns);
+  uint64_t kind = 0, start_ns = 0;
+  out.started = read_msg(kind, start_ns) && kind == 1;
   if (out.started) {
     const auto start = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(start_ns));
     std::this_thread::sleep_until(start + std::chrono::milliseconds(kill_after_ms));
@@ -71,8 +74,11 @@ inline CrashOutcome record_and_kill(const std::string& path, int kill_after_ms) 
   }
   int status = 0;
   ::waitpid(pid, &status, 0);
-  uint64_t n = 0;
-  while (read_u64(n)) out.reported = static_cast<std::size_t>(n);
+  uint64_t v = 0;
+  while (read_msg(kind, v)) {
+    if (kind == 2) out.reported = static_cast<std::size_t>(v);
+    if (kind == 3) out.queued_t = static_cast<double>(v) / 1e9;
+  }
   ::close(fds[0]);
   if (!out.started) {
     out.error = "the recording process did not start";

@@ -83,6 +83,14 @@ struct SessionData {
   std::vector<journal::Checkpoint> checkpoints;
 };
 
+/// prefix + n, built step by step: GCC 12 warns falsely (-Wrestrict, bug
+/// 105329) on "literal" + std::to_string(n).
+inline std::string numbered(const char* prefix, int64_t n) {
+  std::string s = prefix;
+  s += std::to_string(n);
+  return s;
+}
+
 /// v rounded to a float. Not inlined: GCC 12.2's SLP vectorizer (-O2) was
 /// seen to drop an inlined (double)(float)v pair, leaving v unrounded.
 [[gnu::noinline]] inline double to_float(double v) { return static_cast<float>(v); }
@@ -115,8 +123,8 @@ inline SessionData make_session(double seconds, int users = 3, bool float_values
       const char* names[] = {"hmd", "pen", "pip"};
       for (int d = 0; d < 3; ++d) {
         const int64_t ns = i * 8333333 + u * 900000 + d * 250000;
-        s.records.push_back(make_sample(static_cast<double>(ns) / 1e9,
-                                        names[d] + std::to_string(u), 3 * u + d, float_values));
+        s.records.push_back(make_sample(static_cast<double>(ns) / 1e9, numbered(names[d], u),
+                                        3 * u + d, float_values));
       }
     }
     const double t = static_cast<double>(i * 8333333 + 8000000) / 1e9;
@@ -127,7 +135,7 @@ inline SessionData make_session(double seconds, int users = 3, bool float_values
       c.user = seq % users;
       if (seq % 7 == 0) c.command = {{"op", "undo"}};
       else if (seq % 7 == 1 && seq > 1) c.command = {{"op", "redo"}};
-      else c.command = {{"op", "point"}, {"id", "P" + std::to_string(seq)}, {"at", {0.1 * seq, 0.5, -0.25}}};
+      else c.command = {{"op", "point"}, {"id", numbered("P", seq)}, {"at", {0.1 * seq, 0.5, -0.25}}};
       c.hash = std::string(64, "0123456789abcdef"[seq % 16]);
       s.records.push_back(c);
     }

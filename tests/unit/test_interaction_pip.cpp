@@ -3,6 +3,8 @@
 // inputs, every system button and the sliders.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <set>
 
 #include "c3d/core/interaction/input_mapping.h"
@@ -303,6 +305,9 @@ TEST(InteractionPip, GridsOfPointsAreSelectedRowByRow) {
   InteractionLayer layer(c);
   Rig rig(layer);
   rig.start();
+  rig.press("sys:row");  // nothing selected
+  EXPECT_TRUE(layer.view(0).status_error);
+  EXPECT_NE(layer.view(0).status.find("Row: select"), std::string::npos);
   // 3 x 3 without rows: a square grid.
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) rig.select(name("G", i, j));
@@ -526,6 +531,27 @@ TEST(InteractionPip, SliderValuesAreExactDecimals) {
     }
   EXPECT_EQ(slider_specs()[0].value(7), 0.007);
   EXPECT_EQ(slider_specs()[0].value(-33), -0.033);
+}
+
+}  // namespace
+
+namespace {
+
+// docs/interaction.md lists every button (its tables are generated from the
+// registry: regenerate them when an operation is added).
+TEST(InteractionPip, DocsListEveryButton) {
+  std::ifstream in(std::string(C3D_SOURCE_DIR) + "/docs/interaction.md");
+  ASSERT_TRUE(in) << "docs/interaction.md";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const c3d::interaction::PipLayout layout;
+  for (c3d::Menu m : layout.bar()) {
+    EXPECT_NE(doc.find("### " + std::string(c3d::menu_name(m))), std::string::npos);
+    for (const auto& b : layout.buttons(m)) {
+      const std::string row = "| " + b.op->name + (b.choice ? " " + *b.choice : "") + " | " +
+                              c3d::interaction::describe_inputs(*b.op, b.choice) + " |";
+      EXPECT_NE(doc.find(row), std::string::npos) << row;
+    }
+  }
 }
 
 }  // namespace

@@ -100,15 +100,21 @@ TEST_F(JournalHostile, Garbage) {
 }
 
 TEST_F(JournalHostile, RandomlyCorruptedPages) {
+  // Bytes that hold something (a page's unused space is zeros, where a flip
+  // may change nothing).
+  std::vector<std::size_t> used;
+  for (std::size_t i = 100; i < good.size(); ++i)
+    if (good[i] != 0) used.push_back(i);
   Rng rng(8);
   int refused = 0;
   for (int trial = 0; trial < 60; ++trial) {
     std::string bad = good;
-    for (int k = 0; k < 1 + trial % 5; ++k) bad[rng.below(bad.size())] ^= static_cast<char>(1 + rng.below(255));
+    for (int k = 0; k < 1 + trial % 5; ++k)
+      bad[used[rng.below(used.size())]] ^= static_cast<char>(1 + rng.below(255));
     if (use(with_bytes(bad)) != "") ++refused;
   }
-  // Flips in free space or unused bytes may change nothing; most must be found.
-  EXPECT_GT(refused, 30);
+  // Most must be found (a flip in a stale cell or a free block may not matter).
+  EXPECT_GT(refused, 40);
 }
 
 TEST_F(JournalHostile, OtherVersionsAndApplications) {

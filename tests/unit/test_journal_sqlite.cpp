@@ -104,17 +104,21 @@ TEST(JournalSqlite, StoresExactlyTheFloatsAsFloats) {
                            3.4028234663852886e38 /* FLT_MAX */, 0x1p-149, -0x1.8p-140, 0.0, -0.0};
   const double doubles[] = {0.1, 0x1p-150, 0x1.000001p-140, 3.4028235677973366e38, 1e-300,
                             0x1.0000001p0, 1e39};
+  // One device each: no sample is stored as a difference from another.
   SessionData s;
+  int device = 0;
   for (double v : floats) {
-    Sample x = make_sample(0, "pen0", 0, true);
+    Sample x = make_sample(0, numbered("marker", device++), 0, true);
     x.pos = Vec3(v, v, v);
     x.rot = {1, 0, 0, 0};
+    x.buttons = 0;
     s.records.push_back(x);
   }
   for (double v : doubles) {
-    Sample x = make_sample(0, "pen0", 0, true);
+    Sample x = make_sample(0, numbered("marker", device++), 0, true);
     x.pos = Vec3(v, 0, 0);
     x.rot = {1, 0, 0, 0};
+    x.buttons = 0;
     s.records.push_back(x);
   }
   write_sqlite(dir.file("j.sqlite"), s);
@@ -126,6 +130,23 @@ TEST(JournalSqlite, StoresExactlyTheFloatsAsFloats) {
   RawDb raw(dir.file("j.sqlite"));
   const std::size_t n = sizeof floats / sizeof *floats, m = sizeof doubles / sizeof *doubles;
   EXPECT_EQ(std::stoul(raw.query("SELECT length(data) FROM sample_chunks")[0][0]), 35 * n + 40 * m);
+}
+
+TEST(JournalSqlite, StoresSuccessiveSamplesOfADeviceAsDifferences) {
+  TempDir dir;
+  SessionData s;
+  for (int i = 0; i < 200; ++i) {
+    Sample x = make_sample(i / 120.0, "pen0", 0, true);
+    if (i % 50 == 7) x.pos.x() = 0.1 * i;  // a double among floats: a raw sample
+    if (i % 50 == 9) x.rot = {-x.rot[0], -x.rot[1], -x.rot[2], -x.rot[3]};  // a jump in every sign
+    s.records.push_back(x);
+  }
+  write_sqlite(dir.file("j.sqlite"), s, 1000);
+  const SessionData back = read_all(SqliteJournalReader(dir.file("j.sqlite")));
+  for (std::size_t i = 0; i < s.records.size(); ++i)
+    ASSERT_TRUE(same_record(back.records[i], s.records[i])) << "record " << i;
+  RawDb raw(dir.file("j.sqlite"));
+  EXPECT_LT(std::stoul(raw.query("SELECT length(data) FROM sample_chunks")[0][0]), 200u * 30);
 }
 
 TEST(JournalSqlite, StoresMinusZeroTimeAsZero) {

@@ -251,8 +251,19 @@ std::string describe_inputs(const OperationSpec& op, const std::optional<std::st
   std::string out;
   std::vector<std::string> seen;
   for (const auto& combo : combinations(op)) {
+    const auto fields = active_fields(op, combo, &sliders);
+    // Alternatives the PIP cannot give (a radius typed as a number) are left out.
+    const bool possible = std::all_of(fields.begin(), fields.end(), [&](const FieldSpec* f) {
+      switch (f->type) {
+        case FieldType::Ref: case FieldType::RefList: case FieldType::RefGrid:
+        case FieldType::RefOrName: return true;
+        case FieldType::Number: case FieldType::Integer: return sliders.values.count(f->name) > 0;
+        default: return false;
+      }
+    });
+    if (!possible) continue;
     std::string alt;
-    for (const FieldSpec* f : active_fields(op, combo, &sliders)) {
+    for (const FieldSpec* f : fields) {
       if (!alt.empty()) alt += ", ";
       alt += describe_field(*f, choice);
     }
@@ -261,7 +272,7 @@ std::string describe_inputs(const OperationSpec& op, const std::optional<std::st
     if (!out.empty()) out += " — or — ";
     out += alt.empty() ? "nothing" : alt;
   }
-  return out;
+  return out.empty() ? "(cannot be built from the PIP)" : out;
 }
 
 std::string describe_selection(const std::vector<SelectedObject>& selection) {

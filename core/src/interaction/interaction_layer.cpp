@@ -281,7 +281,9 @@ UserView InteractionLayer::view(int64_t user) const {
 
 std::optional<PickHit> InteractionLayer::pick(int64_t user, const Vec3& tip) {
   impl_->index.sync(impl_->c);
-  return impl_->index.nearest(tip, impl_->filter(impl_->user(user)));
+  auto it = impl_->users.find(user);
+  return impl_->index.nearest(tip, it == impl_->users.end() ? PickFilter{}
+                                                            : impl_->filter(it->second));
 }
 
 std::vector<Widget> InteractionLayer::widgets(int64_t user) const {

@@ -1,6 +1,7 @@
 #include "c3d/core/interaction/pose.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace c3d::interaction {
 

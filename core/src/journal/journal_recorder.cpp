@@ -14,6 +14,8 @@ Recorder::Recorder(std::unique_ptr<JournalWriter> writer, const SessionHeader& h
   if (options_.queue_capacity < 32) throw JournalError("the recorder's queue must hold 32 records at least");
   if (options_.batch_records < 1) options_.batch_records = 1;
   sample_limit_ = options_.queue_capacity - std::max<std::size_t>(16, options_.queue_capacity / 16);
+  batch_records_ = options_.batch_records;
+  block_samples_ = options_.samples_when_full == FullPolicy::Block;
   writer_->write_header(header);
   queue_.reserve(options_.queue_capacity + 1);
   thread_ = std::thread([this] { run(); });
@@ -79,7 +81,7 @@ bool Recorder::record_sample(Sample sample) {
       return false;
     }
     if (queue_.size() + 2 > sample_limit_) {
-      if (options_.samples_when_full == FullPolicy::DropSamples) {
+      if (!block_samples_) {
         ++stats_.dropped_samples;
         ++dropped_pending_;
         return false;
@@ -94,8 +96,16 @@ bool Recorder::record_sample(Sample sample) {
         return false;
       }
     }
-    push_locked(std::move(sample));
-    notify = queue_.size() >= options_.batch_records && queue_.size() < options_.batch_records + 2;
+    if (dropped_pending_ || invalid_pending_) {
+      push_locked(std::move(sample));
+    } else {  // the common case, without a temporary Record
+      last_t_ = sample.t;
+      queue_.emplace_back(std::in_place_type<Sample>, std::move(sample));
+      ++stats_.accepted;
+      ++queued_;
+      stats_.max_queue_depth = std::max(stats_.max_queue_depth, queue_.size());
+    }
+    notify = queue_.size() >= batch_records_ && queue_.size() < batch_records_ + 2;
   }
   if (notify) work_.notify_one();
   return true;
@@ -196,7 +206,10 @@ void Recorder::close() {
 
 RecorderStats Recorder::stats() const {
   std::lock_guard lock(mu_);
-  return stats_;
+  RecorderStats s = stats_;
+  s.committed = committed_;
+  s.batches = batches_;
+  return s;
 }
 
 void Recorder::run() {
@@ -248,9 +261,9 @@ void Recorder::run() {
       break;
     }
     written_ += n;
-    stats_.committed += records;
-    ++stats_.batches;
-    const std::size_t committed = stats_.committed;
+    committed_ += records;
+    ++batches_;
+    const std::size_t committed = committed_;
     done_.notify_all();
     if (options_.on_commit) {
       lock.unlock();

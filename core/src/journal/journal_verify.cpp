@@ -97,10 +97,13 @@ VerifyReport verify_journal(const SqliteJournalReader& reader, const VerifyOptio
     return fail(rep.records, "the chain says " + std::to_string(marks.back().records) +
                                  " records were written but the journal holds " +
                                  std::to_string(rep.records) + ": records were removed from the end");
+  // A closed journal's last link covers every record; after a crash the
+  // records since the last link are checked by their own digests only.
   const std::size_t covered = marks.empty() ? 0 : marks.back().records;
-  if (covered < rep.records)
+  const bool closed_mark = !marks.empty() && marks.back().closed;
+  if (closed_mark && covered < rep.records)
     return fail(covered, "records from " + std::to_string(covered) +
-                             " on are not covered by the chain: they were inserted");
+                             " on come after the journal was closed: they were inserted");
 
   try {
     reader.for_each_checkpoint([&](const Checkpoint& cp, const Digest& stored) {

@@ -59,7 +59,7 @@ std::string Divergence::describe() const {
       if (!message.empty()) s << ": " << message;
       break;
   }
-  s << "; command: " << command.dump();
+  s << "; command: " << command.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   return s.str();
 }
 

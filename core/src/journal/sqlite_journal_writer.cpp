@@ -14,6 +14,10 @@ namespace c3d::journal {
 using sqlite::Db;
 using sqlite::Stmt;
 
+/// A commit writes a link of the chain (a full digest) once this many records
+/// have come since the last one; close() writes the last.
+constexpr std::size_t kRecordsPerMark = 256;
+
 struct SqliteJournalWriter::Impl {
   std::string path;
   SqliteJournalOptions options;
@@ -25,6 +29,7 @@ struct SqliteJournalWriter::Impl {
   sqlite::ChunkEncoder chunk;
   Digest last{};
   std::size_t records = 0;
+  std::size_t marked = 0;  // records covered by the last chain link
   int64_t commands = 0;
   bool header_written = false, in_tx = false, dirty = false, closed = false;
   std::string failure;  // set once a write failed: the writer refuses everything after
@@ -77,6 +82,7 @@ struct SqliteJournalWriter::Impl {
   }
   void mark(bool closing) {
     begin();
+    marked = records;
     ins_chain->bind(1, static_cast<int64_t>(records))
         .bind_blob(2, last.data(), last.size())
         .bind(3, int64_t{closing ? 1 : 0})
@@ -84,7 +90,7 @@ struct SqliteJournalWriter::Impl {
   }
   void commit() {
     write_chunk();
-    if (dirty) mark(false);
+    if (dirty && records - marked >= kRecordsPerMark) mark(false);
     dirty = false;
     if (in_tx) {
       db->exec("COMMIT");
@@ -105,6 +111,9 @@ SqliteJournalWriter::SqliteJournalWriter(const std::string& path, SqliteJournalO
   impl_ = std::make_unique<Impl>(path, std::move(options));
   auto& m = *impl_;
   m.db = std::make_unique<Db>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  // 16 KiB pages: a live commit's sample chunk (about 900 bytes) leaves 20 %
+  // of a 4 KiB page unused, 3 % of a 16 KiB one.
+  m.db->exec("PRAGMA page_size = 16384");
   m.db->exec("PRAGMA journal_mode = WAL");
   m.db->exec("PRAGMA synchronous = NORMAL");
   sqlite::create_schema(*m.db, m.chain.algorithm());

@@ -6,9 +6,10 @@
 // Per sample: a flags byte, the device id, the record index (as a delta),
 // the time (integer nanoseconds as a delta when t == ns / 1e9 exactly, else
 // the raw double), the button mask, the seven pose values (each as a float
-// when the double is exactly a float, else as a double) and the first four
-// bytes of the record's chain digest. Every decoded value is bit-identical
-// to the encoded one.
+// when the double is exactly a float, else as a double; or, when shorter, as
+// differences from the same device's previous sample in the chunk) and the
+// first four bytes of the record's chain digest. Every decoded value is
+// bit-identical to the encoded one.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -46,10 +47,18 @@ class ChunkEncoder {
   void add(uint64_t idx, int64_t device, const Sample& s, const unsigned char* tag);
 
  private:
+  struct DeviceState {
+    int64_t id;
+    unsigned char mask;  // bit k: value k is a float
+    uint64_t words[7];   // the values' bits (a float's in the low 32)
+  };
+  DeviceState* state_of(int64_t device);
+
   std::string data_;
   int64_t count_ = 0;
   uint64_t first_ = 0, last_ = 0;
   int64_t prev_ns_ = 0;
+  std::vector<DeviceState> devices_;  // the devices of this chunk so far
 };
 
 /// Decodes the chunk stored as (first_idx, last_idx, count, data) into

@@ -11,8 +11,8 @@
 //   line                           its segment (through two points), else ±1 m about its point
 //   plane                          the disc of radius kPlanePickRadius about its point
 //   circle, sphere                 the circle line, the sphere's surface (closed forms)
-//   ellipse, curve                 the curve (polyline, chord error below 0.2 % of its size)
-//   surface, solid                 the surface, the solid's boundary faces
+//   ellipse, curve                 the curve (a polyline of 128 chords or more)
+//   surface, solid                 the surface (32 x 32 grid), the solid's faces (12 x 12 each)
 //   frame, curvatures              their three axes, kAxisPickLength long from the point
 //   scalar, undefined, invisible   not pickable
 // Order: points first, then curves (lines, circles, ellipses, curves, the

@@ -94,22 +94,28 @@ class Recorder {
 
   std::unique_ptr<JournalWriter> writer_;
   RecorderOptions options_;
-  std::size_t sample_limit_;
 
-  mutable std::mutex mu_;
-  std::condition_variable work_;   // the writer waits for a batch
-  std::condition_variable room_;   // producers wait for room
-  std::condition_variable done_;   // flush() waits for commits
+  // What every record_*() call touches, together (the writer takes the
+  // lock once a batch, so these lines move between cores once a batch).
+  alignas(64) mutable std::mutex mu_;
   std::vector<Record> queue_;
-  std::vector<Checkpoint> checkpoints_;
+  std::size_t sample_limit_ = 0, batch_records_ = 0;  // from options_
+  bool block_samples_ = false;
   uint64_t dropped_pending_ = 0, invalid_pending_ = 0;
   int64_t next_seq_ = 1;
   double last_t_ = 0;
-  bool flush_requested_ = false, stop_ = false, closed_ = false;
-  std::string error_;
-  RecorderStats stats_;
   uint64_t queued_ = 0;  // records and checkpoints queued, for flush()
-  uint64_t written_ = 0;
+  bool flush_requested_ = false, stop_ = false, closed_ = false;
+  RecorderStats stats_;  // the producers' counters
+  std::vector<Checkpoint> checkpoints_;
+  std::string error_;
+  // The writer's side, on lines of its own: waking and committing do not
+  // touch what producers touch.
+  alignas(64) std::condition_variable work_;  // the writer waits for a batch
+  alignas(64) std::condition_variable room_;  // producers wait for room
+  std::condition_variable done_;              // flush() waits for commits
+  uint64_t written_ = 0;                      // records and checkpoints written
+  uint64_t committed_ = 0, batches_ = 0;
   std::thread thread_;
 };
 

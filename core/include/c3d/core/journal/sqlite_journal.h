@@ -42,7 +42,8 @@ class SqliteJournalWriter final : public JournalWriter {
   /// The checkpoint of an already appended command; one per seq.
   void append_checkpoint(const Checkpoint& checkpoint) override;
   /// Commits everything appended so far as one transaction (one chunk of
-  /// samples and one link of the stored chain).
+  /// samples; a link of the stored chain once 256 records have come since
+  /// the last link).
   void flush() override;
   /// Flushes, marks the journal closed, merges the WAL and leaves the file in
   /// rollback-journal mode (one self-contained file). Idempotent.
@@ -56,7 +57,7 @@ class SqliteJournalWriter final : public JournalWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-/// A link of the chain as stored at a commit: the digest after `records`
+/// A link of the chain as stored at some commits: the digest after `records`
 /// records; `closed` on the link written by close().
 struct ChainMark {
   std::size_t records = 0;
