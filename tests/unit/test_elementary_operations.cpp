@@ -15,27 +15,10 @@ namespace c3d {
 namespace {
 
 using test::Scene;
+using test::name;
+using test::pt;
 using test::to_vec;
 constexpr double kPi = std::numbers::pi;
-
-/// "P3", "N2_5": an id of a numbered object (built by appending, which also
-/// keeps GCC 12's -Wrestrict false positive on "literal" + string away).
-std::string name(const char* prefix, int i, const char* sep = nullptr, int j = 0) {
-  std::string s(prefix);
-  s += std::to_string(i);
-  if (sep) {
-    s += sep;
-    s += std::to_string(j);
-  }
-  return s;
-}
-
-/// A point command with coordinates printed to round-trip.
-std::string pt(const std::string& id, const Vec3& v) {
-  nlohmann::json j = {{"op", "point"}, {"id", id}};
-  j["at"] = nlohmann::json::array({v.x(), v.y(), v.z()});
-  return j.dump() + "\n";
-}
 
 std::string vec_text(const Vec3& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()}).dump();

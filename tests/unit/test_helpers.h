@@ -185,4 +185,23 @@ inline ProcessResult run_c3d(const std::string& args, const TempDir& dir) {
   return r;
 }
 
+/// "P3", "N2_5": an id of a numbered object (built by appending, which also
+/// keeps GCC 12's -Wrestrict false positive on "literal" + string away).
+inline std::string name(const char* prefix, int i, const char* sep = nullptr, int j = 0) {
+  std::string s(prefix);
+  s += std::to_string(i);
+  if (sep) {
+    s += sep;
+    s += std::to_string(j);
+  }
+  return s;
+}
+
+/// A point command line with coordinates printed to round-trip.
+inline std::string pt(const std::string& id, const Vec3& v) {
+  nlohmann::json j = {{"op", "point"}, {"id", id}};
+  j["at"] = nlohmann::json::array({v.x(), v.y(), v.z()});
+  return j.dump() + "\n";
+}
+
 }  // namespace c3d::test

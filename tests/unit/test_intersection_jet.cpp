@@ -13,18 +13,14 @@
 
 #include "c3d/core/curve_differential_geometry.h"
 #include "c3d/core/errors.h"
+#include "vector_assertions.h"
 
 namespace c3d {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-::testing::AssertionResult near(const Vec3& a, const Vec3& b, double tol) {
-  const double d = (a - b).norm();
-  if (d <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "[" << a.transpose() << "] vs [" << b.transpose()
-                                       << "]: distance " << d << " > " << tol;
-}
+using test::near;
 
 ::testing::AssertionResult near_up_to_sign(const Vec3& a, const Vec3& b, double tol) {
   return (a - b).norm() <= (a + b).norm() ? near(a, b, tol) : near(a, -b, tol);

@@ -11,18 +11,14 @@
 #include <string>
 
 #include "c3d/core/errors.h"
+#include "vector_assertions.h"
 
 namespace c3d {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-::testing::AssertionResult near(const Vec3& a, const Vec3& b, double tol) {
-  const double d = (a - b).norm();
-  if (d <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "[" << a.transpose() << "] vs [" << b.transpose()
-                                       << "]: distance " << d << " > " << tol;
-}
+using test::near;
 
 ::testing::AssertionResult parallel(const Vec3& a, const Vec3& b, double tol) {
   const double s = a.normalized().cross(b.normalized()).norm();
