@@ -44,10 +44,7 @@ SolidGeometry::SolidGeometry(TopoDS_Shape shape) : shape_(std::move(shape)) {
   }
   Bnd_Box box;
   BRepBndLib::AddOptimal(shape_, box, false, false);
-  double x0, y0, z0, x1, y1, z1;
-  box.Get(x0, y0, z0, x1, y1, z1);
-  bbox_.add(Vec3(x0, y0, z0));
-  bbox_.add(Vec3(x1, y1, z1));
+  bbox_ = to_bbox(box);
 }
 
 std::size_t SolidGeometry::nearest_face(const Vec3& q) const {

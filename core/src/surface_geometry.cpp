@@ -14,6 +14,7 @@
 
 #include "c3d/core/errors.h"
 #include "canonical.h"
+#include "geometry/occt_convert.h"
 
 namespace c3d {
 
@@ -118,12 +119,7 @@ BBox SurfaceGeometry::bbox() const {
   Bnd_Box box;
   BndLib_AddSurface::AddOptimal(GeomAdaptor_Surface(to_occt()), pb.u0, pb.u1, pb.v0, pb.v1, 0.0,
                                 box);
-  double x0, y0, z0, x1, y1, z1;
-  box.Get(x0, y0, z0, x1, y1, z1);
-  BBox b;
-  b.add(Vec3(x0, y0, z0));
-  b.add(Vec3(x1, y1, z1));
-  return b;
+  return to_bbox(box);
 }
 
 double SurfaceGeometry::cached_area() const {

@@ -142,12 +142,7 @@ CurveJet IntersectionCurve::jet_near(const Vec3& p, double& distance) const {
 BBox IntersectionCurve::bbox() const {
   Bnd_Box box;
   BndLib_Add3dCurve::AddOptimal(GeomAdaptor_Curve(seed_, first_, last_), 0.0, box);
-  double x0, y0, z0, x1, y1, z1;
-  box.Get(x0, y0, z0, x1, y1, z1);
-  BBox b;
-  b.add(Vec3(x0, y0, z0));
-  b.add(Vec3(x1, y1, z1));
-  return b;
+  return to_bbox(box);
 }
 
 }  // namespace c3d

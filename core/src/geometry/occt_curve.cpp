@@ -32,12 +32,7 @@ Vec3 OcctCurve::point(double t) const { return to_vec3(curve_->Value(t)); }
 BBox OcctCurve::bbox() const {
   Bnd_Box box;
   BndLib_Add3dCurve::AddOptimal(GeomAdaptor_Curve(curve_), 0.0, box);
-  double x0, y0, z0, x1, y1, z1;
-  box.Get(x0, y0, z0, x1, y1, z1);
-  BBox b;
-  b.add(Vec3(x0, y0, z0));
-  b.add(Vec3(x1, y1, z1));
-  return b;
+  return to_bbox(box);
 }
 
 std::vector<double> OcctCurve::breakpoints() const {

@@ -100,6 +100,9 @@ struct InteractionLayer::Impl {
   /// The sliders take the values of the first selected object that has their field.
   void sliders_from_selection(LayerOutput& out, double t, UserState& u);
   PickFilter filter(const UserState& u) const;
+  /// What a point-mode click glues to: curves and surfaces (only the selected
+  /// ones unless glue_to_unselected).
+  PickFilter glue_filter(const UserState& u) const;
   std::string describe_created(const CommandOutcome& o) const;
 
   // --- the pen in the scene (pen_input.cpp)

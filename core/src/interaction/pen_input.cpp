@@ -55,21 +55,23 @@ void InteractionLayer::Impl::on_pen(LayerOutput& out, double t, UserState& u, co
   if (pressed && u.press == UserState::Press::None) scene_press(out, t, u, tip);
 }
 
+PickFilter InteractionLayer::Impl::glue_filter(const UserState& u) const {
+  PickFilter f = filter(u);
+  f.kinds = kCurveKinds | kSurfaceKinds;
+  if (!opt.glue_to_unselected) {
+    std::vector<int> slots;
+    for (const auto& id : u.selection)
+      if (auto o = c.find(id)) slots.push_back(o->slot);
+    f.only_slots = std::move(slots);
+  }
+  return f;
+}
+
 void InteractionLayer::Impl::scene_hover(LayerOutput& out, double t, UserState& u,
                                          const Vec3& tip) {
   index.sync(c);
-  PickFilter f = filter(u);
-  if (u.point_mode) {
-    // In point mode the highlight shows the curve or surface a click glues to.
-    f.kinds = kCurveKinds | kSurfaceKinds;
-    if (!opt.glue_to_unselected) {
-      std::vector<int> slots;
-      for (const auto& id : u.selection)
-        if (auto o = c.find(id)) slots.push_back(o->slot);
-      f.only_slots = std::move(slots);
-    }
-  }
-  const auto hit = index.nearest(tip, f);
+  // In point mode the highlight shows the curve or surface a click glues to.
+  const auto hit = index.nearest(tip, u.point_mode ? glue_filter(u) : filter(u));
   set_highlight(out, t, u, hit ? std::optional<std::string>(hit->id) : std::nullopt);
 }
 
@@ -149,15 +151,7 @@ void InteractionLayer::Impl::toggle_selection(LayerOutput& out, double t, UserSt
 void InteractionLayer::Impl::create_point(LayerOutput& out, double t, UserState& u,
                                           const Vec3& tip) {
   index.sync(c);
-  PickFilter f = filter(u);
-  f.kinds = kCurveKinds | kSurfaceKinds;
-  if (!opt.glue_to_unselected) {
-    std::vector<int> slots;
-    for (const auto& id : u.selection)
-      if (auto o = c.find(id)) slots.push_back(o->slot);
-    f.only_slots = std::move(slots);
-  }
-  const auto hit = index.nearest(tip, f);
+  const auto hit = index.nearest(tip, glue_filter(u));
   ordered_json cmd;
   if (hit) cmd = {{"op", "point_on"}, {"object", hit->id}, {"near", vec_json(tip)}};
   else cmd = {{"op", "point"}, {"at", vec_json(tip)}};
