@@ -12,10 +12,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(C3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(C3D_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# ccache, when present, lets several build trees share compiled objects.
+find_program(C3D_CCACHE ccache)
+if(C3D_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${C3D_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(c3d_add_library)
 
+# Modules depend one way: sim, grader and ar_runtime use core; grader and
+# ar_runtime may use sim's renderer.
 add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(grader)
+add_subdirectory(ar_runtime)
 if(C3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -9,7 +9,10 @@ PACKAGES=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libtbb-dev libeigen3-dev
   libsqlite3-dev libssl-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev ccache
+  libosmesa6-dev libfreetype-dev fonts-dejavu-core     # sim: offscreen renderer and its font
+  libopencv-dev libapriltag-dev                        # ar_runtime: camera, calibration, tags
+  chromium xvfb                                        # grader's report test, AR window test
 )
 
 missing=()

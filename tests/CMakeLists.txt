@@ -31,6 +31,35 @@ target_compile_definitions(c3d_long_tests PRIVATE
 gtest_discover_tests(c3d_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)
 add_subdirectory(fuzz)  # the journal readers' fuzz targets (ctest -L long)
 
+# One test program per module (tests/<dir>/<prefix>*.cpp), so each builds and
+# fails on its own. A suite exists once its first test file does.
+function(c3d_add_module_tests target pattern)
+  file(GLOB sources CONFIGURE_DEPENDS ${pattern})
+  if(NOT sources)
+    return()
+  endif()
+  c3d_add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
+  target_compile_definitions(${target} PRIVATE
+    C3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}" C3D_BINARY="$<TARGET_FILE:c3d>"
+    C3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(${target} c3d)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endfunction()
+if(TARGET c3d_sim_synth)
+  c3d_add_module_tests(c3d_synth_tests sim/synth_*.cpp c3d::sim_synth)
+endif()
+if(TARGET c3d_sim_render)
+  c3d_add_module_tests(c3d_render_tests sim/render_*.cpp c3d::sim_render)
+endif()
+if(TARGET c3d_grader)
+  c3d_add_module_tests(c3d_grader_tests grader/*.cpp c3d::grader)
+endif()
+if(TARGET c3d_ar_runtime)
+  c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp c3d::ar_runtime)
+endif()
+
 if(C3D_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB C3D_BENCHES CONFIGURE_DEPENDS bench/*.cpp)
@@ -39,4 +68,18 @@ if(C3D_BUILD_BENCHMARKS)
     target_link_libraries(c3d_bench PRIVATE c3d::core benchmark::benchmark)
     target_link_libraries(c3d_bench PRIVATE SQLite::SQLite3)  # the journal's raw-insert baseline
   endif()
+endif()
+
+# One benchmark program per module (tests/bench/<module>/*.cpp, with its own
+# BENCHMARK_MAIN), so a module's figures are measured by its own binary.
+if(C3D_BUILD_BENCHMARKS)
+  foreach(module IN ITEMS sim grader ar_runtime)
+    file(GLOB sources CONFIGURE_DEPENDS bench/${module}/*.cpp)
+    if(sources AND TARGET c3d::${module})
+      c3d_add_executable(c3d_${module}_bench ${sources})
+      target_link_libraries(c3d_${module}_bench PRIVATE c3d::${module} benchmark::benchmark)
+      target_include_directories(c3d_${module}_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
+      target_compile_definitions(c3d_${module}_bench PRIVATE C3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    endif()
+  endforeach()
 endif()

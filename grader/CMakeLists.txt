@@ -1,0 +1,13 @@
+# grader: exercises, dynamic checking, gradebook and reports. Uses core and
+# sim's renderer; never a camera.
+file(GLOB C3D_GRADER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+if(C3D_GRADER_SOURCES)
+  c3d_add_library(grader SOURCES ${C3D_GRADER_SOURCES})
+  target_link_libraries(c3d_grader PUBLIC c3d::core c3d::sim)
+  file(GLOB C3D_GRADER_TOOLS CONFIGURE_DEPENDS tools/*.cpp)
+  if(C3D_GRADER_TOOLS)
+    find_package(CLI11 REQUIRED)
+    c3d_add_executable(c3d-grade ${C3D_GRADER_TOOLS})
+    target_link_libraries(c3d-grade PRIVATE c3d::grader CLI11::CLI11)
+  endif()
+endif()
