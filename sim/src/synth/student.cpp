@@ -1,0 +1,547 @@
+#include "synth/student.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "c3d/core/errors.h"
+#include "c3d/core/interaction/input_mapping.h"
+#include "c3d/core/scene_writer.h"
+#include "synth/pointing.h"
+
+namespace c3d::sim::synth::detail {
+
+using interaction::SliderSpec;
+using nlohmann::ordered_json;
+
+namespace {
+
+const SliderSpec* slider_of(const std::string& field) {
+  for (const SliderSpec& s : interaction::slider_specs())
+    if (s.field == field) return &s;
+  return nullptr;
+}
+
+/// The language's value of a slider field a command leaves out (sweep_ops:
+/// helix 720 degrees, the other sweeps 360). The PIP always gives the slider's
+/// value, so the student sets the slider to it.
+std::optional<double> language_default(const std::string& op, const std::string& field) {
+  if (field != "angle") return std::nullopt;
+  if (op == "helix") return 720.0;
+  if (op == "helical_sweep" || op == "revolve") return 360.0;
+  return std::nullopt;
+}
+
+bool has_slider_field(const ObjectView& o) {
+  for (const SliderSpec& s : interaction::slider_specs()) {
+    const int i = o.definition.op->field_index(s.field);
+    if (i >= 0 && o.definition.op->fields[i].settable) return true;
+  }
+  return false;
+}
+
+/// object_to_json without what may differ between two namings of one construction.
+ordered_json comparable(const Construction& c, const ObjectView& o) {
+  ordered_json j = object_to_json(c, o);
+  j.erase("id");
+  j.erase("reason");  // names the inputs by id
+  return j;
+}
+
+std::string describe(const ordered_json& j) { return j.dump(); }
+
+constexpr int kAttempts = 3;
+
+}  // namespace
+
+Student::Student(Performer& performer, const SynthOptions& options)
+    : p_(performer), opt_(options), exact_(!options.noise.any() && !options.desktop) {}
+
+std::string Student::session_id(std::size_t line, const std::string& script_id) const {
+  auto it = ids_.find(script_id);
+  if (it == ids_.end()) fail(line, "internal: no session object for '" + script_id + "'");
+  return it->second;
+}
+
+void Student::approximate(std::size_t line, const std::string& why) {
+  notes_.push_back("line " + std::to_string(line) + ": " + why);
+  exact_ = false;
+}
+
+void Student::fail(std::size_t line, const std::string& why) const { throw ScriptError(line, why); }
+
+std::size_t Student::issued_since(std::size_t before) const {
+  return p_.result().command_records.size() - before;
+}
+
+// --- on the PIP
+
+void Student::show_button(int64_t user, const std::string& widget) {
+  if (p_.widget(user, widget)) return;
+  const interaction::PipLayout& layout = layer().layout();
+  std::optional<Menu> menu;
+  for (Menu m : layout.bar())
+    for (const auto& b : layout.buttons(m))
+      if (b.name == widget) menu = m;
+  if (!menu && widget.starts_with("slider:")) menu = Menu::Transform;
+  if (!menu) throw ScriptError(0, "internal: no menu holds '" + widget + "'");
+  const std::string tab = "tab:" + std::string(menu_name(*menu));
+  const auto& bar = layout.bar();
+  const int n = static_cast<int>(bar.size());
+  const int index = static_cast<int>(std::find(bar.begin(), bar.end(), *menu) - bar.begin());
+  for (int attempt = 0; attempt < 2 * n && !p_.widget(user, tab); ++attempt) {
+    // Scroll the shorter way round.
+    const int offset = layer().view(user).menu_offset;
+    int right = 0, left = 0;
+    while (((index - (offset + right)) % n + n) % n >= interaction::PanelGeometry::kVisibleMenus)
+      ++right;
+    while (((index - (offset - left)) % n + n) % n >= interaction::PanelGeometry::kVisibleMenus)
+      ++left;
+    p_.press_widget(user, right <= left ? "menu_right" : "menu_left");
+  }
+  for (int attempt = 0; attempt < kAttempts && !p_.widget(user, widget); ++attempt)
+    p_.press_widget(user, tab);
+  if (!p_.widget(user, widget))
+    throw ScriptError(0, "the student could not open the menu of '" + widget + "'");
+}
+
+void Student::press(int64_t user, const std::string& widget) {
+  show_button(user, widget);
+  p_.press_widget(user, widget);
+}
+
+void Student::set_point_mode(int64_t user, bool on) {
+  for (int a = 0; a < kAttempts && layer().view(user).point_mode != on; ++a)
+    p_.press_widget(user, "sys:point");
+}
+
+void Student::deselect(int64_t user) {
+  for (int a = 0; a < kAttempts; ++a) {
+    const auto v = layer().view(user);
+    if (v.selection.empty() && v.row_ends.empty()) return;
+    p_.press_widget(user, "sys:deselect");
+  }
+}
+
+void Student::click_object(std::size_t line, int64_t user, const std::string& id) {
+  const auto tip = tip_for(p_, user, id);
+  if (!tip) fail(line, "the pen cannot point at '" + id + "': other objects are always nearer");
+  p_.click(user, *tip);
+}
+
+void Student::select(std::size_t line, int64_t user, const std::vector<std::string>& ids,
+                     const std::vector<std::size_t>& rows) {
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    auto v = layer().view(user);
+    if (v.selection == ids && v.row_ends == rows) return;
+    const bool prefix = v.selection.size() <= ids.size() &&
+                        std::equal(v.selection.begin(), v.selection.end(), ids.begin()) &&
+                        v.row_ends.empty();
+    if (!prefix) deselect(user);
+    set_point_mode(user, false);
+    for (std::size_t i = layer().view(user).selection.size(); i < ids.size(); ++i) {
+      click_object(line, user, ids[i]);
+      if (std::find(rows.begin(), rows.end(), i + 1) != rows.end()) p_.press_widget(user, "sys:row");
+    }
+  }
+  const auto v = layer().view(user);
+  if (v.selection != ids || v.row_ends != rows) {
+    std::string got;
+    for (const auto& s : v.selection) got += (got.empty() ? "" : ", ") + s;
+    fail(line, "selecting the inputs by pointing failed (selected: " + got + ")");
+  }
+}
+
+void Student::set_slider(std::size_t line, int64_t user, const std::string& field, double value) {
+  const SliderSpec* s = slider_of(field);
+  if (!s) fail(line, "internal: no slider '" + field + "'");
+  const int64_t step = s->step_of(value);
+  if (!p_.desktop() && s->value(step) != value)
+    fail(line, "the " + field + " slider cannot give " + ordered_json(value).dump() + " (steps of " +
+                   ordered_json(s->value(1) - s->value(0)).dump() + " " + s->unit + " from " +
+                   ordered_json(s->value(s->min_step)).dump() + " to " +
+                   ordered_json(s->value(s->max_step)).dump() + ")");
+  const double fraction = double(step - s->min_step) / double(s->max_step - s->min_step);
+  for (int a = 0; a < kAttempts; ++a) {
+    const auto v = layer().view(user);
+    auto it = v.slider_values.find(field);
+    if (it != v.slider_values.end() && (it->second == s->value(step) || (p_.desktop() && a > 0)))
+      return;
+    show_button(user, "slider:" + field);
+    p_.press_slider(user, "slider:" + field, fraction);
+  }
+  if (layer().view(user).slider_values.at(field) != s->value(step))
+    approximate(line, field + " slider set to " +
+                          ordered_json(layer().view(user).slider_values.at(field)).dump());
+}
+
+void Student::set_active_layer(int64_t user, int64_t target) {
+  const int64_t n = layer().options().max_layer + 1;
+  for (int a = 0; a < 2 * n && layer().view(user).active_layer != target; ++a) {
+    const int64_t cur = layer().view(user).active_layer;
+    const int64_t up = ((target - cur) % n + n) % n;
+    p_.press_widget(user, up <= n - up ? "sys:layer_next" : "sys:layer_prev");
+  }
+}
+
+// --- commands
+
+void Student::perform(const ScriptCommand& sc, int64_t user) {
+  const std::string op = sc.command.value("op", "");
+  if (op == "set") return set(sc, user);
+  if (op == "delete") return erase(sc, user);
+  if (op == "undo" || op == "redo") return history(sc, user, op == "undo");
+  if (op == "move") return drag({sc}, user);
+  if (op == "point" || op == "point_on") return create_point(sc, user);
+  create(sc, user);
+}
+
+void Student::create_point(const ScriptCommand& sc, int64_t user) {
+  const ordered_json& cmd = sc.command;
+  if (cmd.contains("color")) fail(sc.line, "a colour cannot be given with pen and PIP");
+  if (cmd.contains("visible") && !cmd["visible"].get<bool>())
+    fail(sc.line, "an invisible point cannot be made with pen and PIP");
+  const CommandOutcome ref = reference_.apply(nlohmann::json(cmd));
+  const Vec3 expected = std::get<PointValue>(*reference_.find(ref.id)->evaluation.value).point;
+  set_active_layer(user, cmd.value("layer", int64_t(0)));
+
+  Vec3 at;
+  if (cmd["op"] == "point") {
+    at = Vec3(cmd["at"][0].get<double>(), cmd["at"][1].get<double>(), cmd["at"][2].get<double>());
+    // Nothing selected that a click could glue the point to.
+    for (const auto& id : layer().view(user).selection)
+      if (auto o = session().find(id); o && (kCurveKinds | kSurfaceKinds).contains(o->evaluation.kind)) {
+        deselect(user);
+        break;
+      }
+  } else {
+    const std::string object = session_id(sc.line, cmd["object"].get<std::string>());
+    select(sc.line, user, {object});
+    // Click at `near` when the pen glues there (then the command is the
+    // script's); else at the point itself, which gives the same point up to
+    // the kernel's nearest-point tolerance.
+    at = expected;
+    bool clicked_at_near = false;
+    if (cmd.contains("near")) {
+      const Vec3 near(cmd["near"][0].get<double>(), cmd["near"][1].get<double>(),
+                      cmd["near"][2].get<double>());
+      if ((near - expected).norm() <= 0.6 * layer().options().pick_radius) {
+        at = near;
+        clicked_at_near = true;
+      }
+    }
+    if (!clicked_at_near)
+      approximate(sc.line, "the glued point is clicked at the point itself, not at the script's "
+                           "'near' or parameter");
+  }
+  if (p_.at_any_pip(at)) fail(sc.line, "the point is where the student holds the PIP");
+  const std::size_t before = p_.result().command_records.size();
+  for (int a = 0; a < kAttempts; ++a) {
+    set_point_mode(user, true);
+    p_.click(user, at);
+    if (issued_since(before) > 0) break;
+  }
+  if (issued_since(before) != 1)
+    fail(sc.line, "clicking in point mode did not make one point (" +
+                      layer().view(user).status + ")");
+  ids_[ref.id] = session().objects().back().definition.id;
+  check(sc.line, ref.id);
+}
+
+void Student::create(const ScriptCommand& sc, int64_t user) {
+  const ordered_json& cmd = sc.command;
+  const std::string name = cmd["op"];
+  const OperationSpec* op = session().registry().find(name);
+  if (!op) fail(sc.line, "unknown operation '" + name + "'");
+  if (cmd.contains("color")) fail(sc.line, "a colour cannot be given with pen and PIP");
+  if (cmd.contains("visible") && !cmd["visible"].get<bool>())
+    fail(sc.line, "an invisible object cannot be made with pen and PIP");
+
+  // The inputs to select, in declaration order, and the values of the sliders.
+  std::vector<std::string> selection;
+  std::vector<std::size_t> rows;
+  std::map<std::string, double, std::less<>> sliders;
+  std::optional<std::string> choice;
+  std::optional<int64_t> index;
+  ordered_json expected = {{"op", name}};  // the command the PIP is to build
+  for (const FieldSpec& f : op->fields) {
+    if (!cmd.contains(f.name)) continue;
+    const auto& v = cmd[f.name];
+    switch (f.type) {
+      case FieldType::Ref:
+        selection.push_back(session_id(sc.line, v));
+        expected[f.name] = selection.back();
+        break;
+      case FieldType::RefList: {
+        ordered_json ids = ordered_json::array();
+        for (const auto& r : v) {
+          selection.push_back(session_id(sc.line, r));
+          ids.push_back(selection.back());
+        }
+        expected[f.name] = ids;
+        break;
+      }
+      case FieldType::RefGrid: {
+        ordered_json grid = ordered_json::array();
+        for (std::size_t r = 0; r < v.size(); ++r) {
+          ordered_json row = ordered_json::array();
+          for (const auto& id : v[r]) {
+            selection.push_back(session_id(sc.line, id));
+            row.push_back(selection.back());
+          }
+          grid.push_back(row);
+          if (r + 1 < v.size()) rows.push_back(selection.size());
+        }
+        expected[f.name] = grid;
+        break;
+      }
+      case FieldType::RefOrName:
+        if (std::find(f.choices.begin(), f.choices.end(), v.get<std::string>()) != f.choices.end()) {
+          choice = v.get<std::string>();
+          expected[f.name] = *choice;
+        } else {
+          selection.push_back(session_id(sc.line, v));
+          expected[f.name] = selection.back();
+        }
+        break;
+      case FieldType::Number:
+      case FieldType::Integer:
+        if (slider_of(f.name)) {
+          sliders[f.name] = v.get<double>();
+        } else if (f.name == "height" && slider_of("parameter") && op->field("parameter")) {
+          const double c = v.get<double>() / (2 * M_PI);
+          const SliderSpec* s = slider_of("parameter");
+          if (s->value(s->step_of(c)) != c)
+            fail(sc.line, "height " + v.dump() + " is parameter " + ordered_json(c).dump() +
+                              ", which the parameter slider cannot give exactly (steps of 0.001)");
+          sliders["parameter"] = c;
+        } else if (f.name == "index" && f.settable) {
+          index = v.get<int64_t>();
+        } else {
+          fail(sc.line, "'" + f.name + "' of " + name +
+                            " cannot be given with pen and PIP (it is built from selected "
+                            "objects and the sliders only)");
+        }
+        break;
+      default:
+        fail(sc.line, "'" + f.name + "' of " + name + " cannot be given with pen and PIP");
+    }
+  }
+  // Slider fields the script leaves out take the language's default.
+  for (const SliderSpec& s : interaction::slider_specs()) {
+    const FieldSpec* f = op->field(s.field);
+    if (!f || sliders.count(s.field)) continue;
+    if (auto d = language_default(name, s.field)) sliders[s.field] = *d;
+  }
+  for (const FieldSpec& f : op->fields)
+    if (sliders.count(f.name)) expected[f.name] = sliders[f.name];
+
+  // What the PIP will build from this selection: it must be the script's command.
+  interaction::MappingInput in;
+  for (const auto& id : selection)
+    in.selection.push_back({id, session().find(id)->evaluation.kind});
+  in.row_ends = rows;
+  for (const auto& [k, v] : layer().view(user).slider_values) in.values[k] = v;
+  for (const auto& [k, v] : sliders) in.values[k] = v;
+  in.choice = choice;
+  const interaction::MappingResult m = interaction::map_selection(*op, in);
+  if (!m.command) fail(sc.line, "the PIP cannot build this from its inputs: " + m.error);
+  if (*m.command != expected)
+    fail(sc.line, "the PIP cannot build this command: selecting its inputs in order gives " +
+                      describe(*m.command) + " instead of " + describe(expected));
+
+  const CommandOutcome ref = reference_.apply(nlohmann::json(cmd));
+  const std::string button = "op:" + name + (choice ? ":" + *choice : std::string());
+
+  // Sliders first, with nothing selected that they would change.
+  for (const auto& id : layer().view(user).selection)
+    if (auto o = session().find(id); o && has_slider_field(*o)) {
+      deselect(user);
+      break;
+    }
+  for (const auto& [field, value] : sliders) set_slider(sc.line, user, field, value);
+  set_active_layer(user, cmd.value("layer", int64_t(0)));
+  select(sc.line, user, selection, rows);
+  for (const auto& [field, value] : sliders)
+    if (layer().view(user).slider_values.at(field) != value && !p_.desktop())
+      fail(sc.line, "selecting the inputs moves the " + field +
+                        " slider to their value: the PIP cannot build this command");
+  const std::size_t before = p_.result().command_records.size();
+  const std::size_t objects_before = session().size();
+  press(user, button);
+  if (issued_since(before) != 1 || session().size() != objects_before + 1)
+    fail(sc.line, "pressing '" + button + "' made no object: " + layer().view(user).status);
+  const std::string sid = session().objects().back().definition.id;
+  ids_[ref.id] = sid;
+  if (index && *index != 0) {
+    // The part of an intersection or the common tangent: Next, as often as needed.
+    select(sc.line, user, {sid});
+    const int i = op->field_index("index");
+    const auto size = static_cast<int64_t>(op->fields[i].max) + 1;
+    for (int64_t k = 0; k < *index % size; ++k) p_.press_widget(user, "sys:next");
+    deselect(user);
+    approximate(sc.line, "index " + std::to_string(*index) + " is reached with Next (" +
+                             std::to_string(*index) + " more commands)");
+  }
+  check(sc.line, ref.id);
+}
+
+void Student::drag(const std::vector<ScriptCommand>& moves, int64_t user) {
+  const std::size_t line = moves.front().line;
+  const std::string sid = session_id(line, moves.front().command["id"].get<std::string>());
+  auto o = session().find(sid);
+  if (!o || !o->evaluation.defined())
+    fail(line, "'" + moves.front().command["id"].get<std::string>() +
+                   "' cannot be dragged: it is not defined now");
+  const Vec3 p0 = std::get<PointValue>(*o->evaluation.value).point;
+  for (const auto& m : moves) reference_.apply(nlohmann::json(m.command));
+
+  set_point_mode(user, false);
+  const auto tip0 = tip_for(p_, user, sid);
+  if (!tip0) fail(line, "the pen cannot point at '" + sid + "' to drag it");
+  // The layer moves the point to p0 + (tip - tip0): find the tip whose sum is
+  // the script's target exactly (it is next to tip0 + (to - p0)).
+  std::vector<Vec3> path;
+  for (const auto& m : moves) {
+    const auto& to = m.command["to"];
+    Vec3 target(to[0].get<double>(), to[1].get<double>(), to[2].get<double>());
+    Vec3 tip = *tip0 + (target - p0);
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 64; ++k) {
+        const double got = p0[c] + (tip[c] - (*tip0)[c]);
+        if (got == target[c]) break;
+        tip[c] = std::nextafter(tip[c], got < target[c] ? INFINITY : -INFINITY);
+      }
+    path.push_back(tip);
+  }
+  // A drag starts once the tip has moved more than the threshold: a small
+  // move goes out and back.
+  const double threshold = layer().options().drag_threshold;
+  if ((path.front() - *tip0).norm() <= 2 * threshold) {
+    Vec3 d = path.front() - *tip0;
+    d = d.norm() > 1e-9 ? d.normalized() : Vec3::UnitX();
+    path.insert(path.begin(), *tip0 + 4 * threshold * d);
+  }
+  for (const Vec3& t : path)
+    if (p_.at_any_pip(t)) fail(line, "the drag would pass over the student's PIP");
+  const std::size_t before = p_.result().command_records.size();
+  p_.drag(user, *tip0, path);
+  if (issued_since(before) == 0) fail(line, "dragging '" + sid + "' issued no move");
+  check(line, moves.front().command["id"].get<std::string>());
+}
+
+void Student::set(const ScriptCommand& sc, int64_t user) {
+  const ordered_json& cmd = sc.command;
+  const std::string script_id = cmd["id"];
+  const std::string sid = session_id(sc.line, script_id);
+  const ObjectView o = *session().find(sid);
+  const OperationSpec& op = *o.definition.op;
+  reference_.apply(nlohmann::json(cmd));
+  std::size_t fields = 0;
+  for (const auto& [key, value] : cmd.items()) {
+    if (key == "op" || key == "id") continue;
+    ++fields;
+    const std::size_t before = p_.result().command_records.size();
+    if (slider_of(key) || key == "height") {
+      double v = value.get<double>();
+      std::string field = key;
+      if (key == "height") {
+        field = "parameter";
+        v /= 2 * M_PI;
+      }
+      deselect(user);
+      select(sc.line, user, {sid});
+      set_slider(sc.line, user, field, v);
+    } else if (key == "index") {
+      const int i = op.field_index("index");
+      const auto size = static_cast<int64_t>(op.fields[i].max) + 1;
+      const int64_t* cur = std::get_if<int64_t>(&o.definition.fields[i]);
+      const int64_t k = ((value.get<int64_t>() - (cur ? *cur : 0)) % size + size) % size;
+      deselect(user);
+      select(sc.line, user, {sid});
+      for (int64_t j = 0; j < k; ++j) p_.press_widget(user, "sys:next");
+      if (k != 1) approximate(sc.line, "index reached with " + std::to_string(k) + " presses of Next");
+    } else if (key == "visible" && op.name == "frenet_frame") {
+      if (value.get<bool>() == o.definition.attributes.visible)
+        approximate(sc.line, "the frame is already " + std::string(value.get<bool>() ? "shown" : "hidden"));
+      else {
+        deselect(user);
+        select(sc.line, user, {sid});
+        p_.press_widget(user, "sys:frenet");
+      }
+    } else if (key == "layer") {
+      set_active_layer(user, value.get<int64_t>());
+      deselect(user);
+      select(sc.line, user, {sid});
+      p_.press_widget(user, "sys:layer_assign");
+    } else {
+      fail(sc.line, "'set " + key + "' cannot be done with pen and PIP (sliders: parameter, "
+                    "angle; Next: index; Frenet: visible of a frame; To layer: layer)");
+    }
+    if (issued_since(before) != 1)
+      approximate(sc.line, "'set " + key + "' took " + std::to_string(issued_since(before)) +
+                               " commands on the PIP");
+  }
+  if (fields > 1) approximate(sc.line, "one command per field on the PIP");
+  deselect(user);
+  check(sc.line, script_id);
+}
+
+void Student::erase(const ScriptCommand& sc, int64_t user) {
+  const std::string sid = session_id(sc.line, sc.command["id"].get<std::string>());
+  reference_.apply(nlohmann::json(sc.command));
+  deselect(user);
+  select(sc.line, user, {sid});
+  const std::size_t before = p_.result().command_records.size();
+  p_.press_widget(user, "sys:delete");
+  if (issued_since(before) != 1) fail(sc.line, "Delete did not delete: " + layer().view(user).status);
+  check(sc.line, "");
+}
+
+void Student::history(const ScriptCommand& sc, int64_t user, bool undo) {
+  reference_.apply(nlohmann::json(sc.command));
+  const std::size_t before = p_.result().command_records.size();
+  p_.press_widget(user, undo ? "sys:undo" : "sys:redo");
+  if (issued_since(before) != 1)
+    fail(sc.line, std::string(undo ? "Undo" : "Redo") + " did nothing: " + layer().view(user).status);
+  check(sc.line, "");
+}
+
+// --- checks
+
+void Student::check(std::size_t line, const std::string& script_id) {
+  if (session().size() != reference_.size())
+    fail(line, "the session holds " + std::to_string(session().size()) +
+                   " objects after this command, the script " + std::to_string(reference_.size()));
+  if (!exact_) return;
+  if (script_id.empty()) return check_all(line);
+  auto r = reference_.find(script_id);
+  auto it = ids_.find(script_id);
+  if (!r || it == ids_.end()) return;
+  auto s = session().find(it->second);
+  if (!s) fail(line, "internal: the session lost '" + it->second + "'");
+  const ordered_json a = comparable(session(), *s), b = comparable(reference_, *r);
+  if (a != b)
+    fail(line, "performed with pen and PIP this gives " + a.dump() + " instead of " + b.dump());
+}
+
+void Student::check_all(std::size_t line) const {
+  const auto refs = reference_.objects();
+  const auto mine = p_.layer().construction().objects();
+  if (refs.size() != mine.size())
+    fail(line, "the session holds " + std::to_string(mine.size()) + " objects, the script " +
+                   std::to_string(refs.size()));
+  if (!exact_) return;
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    auto it = ids_.find(refs[i].definition.id);
+    if (it == ids_.end() || it->second != mine[i].definition.id)
+      fail(line, "object " + std::to_string(i + 1) + " of the session is not the script's '" +
+                     refs[i].definition.id + "'");
+    const ordered_json a = comparable(p_.layer().construction(), mine[i]),
+                       b = comparable(reference_, refs[i]);
+    if (a != b)
+      fail(line, "'" + refs[i].definition.id + "' is " + a.dump() + " in the session, " + b.dump() +
+                     " in the script");
+  }
+}
+
+}  // namespace c3d::sim::synth::detail
