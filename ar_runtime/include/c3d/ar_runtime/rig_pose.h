@@ -1,0 +1,41 @@
+#pragma once
+// The pose of a rig (the world board or a device) from all of its tags that a
+// frame shows: each visible tag's SOLVEPNP_IPPE_SQUARE solutions (both of its
+// two) are candidates for the whole rig; the candidate with the smallest
+// reprojection error over all visible corners wins and is refined by
+// Levenberg-Marquardt (cv::solvePnPRefineLM) on all of them.
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/rig.h"
+#include "c3d/ar_runtime/tag_detector.h"
+
+namespace c3d::ar {
+
+struct RigPoseOptions {
+  /// A pose whose RMS reprojection error (pixels) is larger is rejected.
+  double max_rms_px = 2.0;
+  bool refine = true;
+};
+
+struct RigPose {
+  Eigen::Isometry3d camera_from_rig = Eigen::Isometry3d::Identity();  // OpenCV camera frame
+  std::vector<int> tags;   // ids used, ascending
+  double rms_px = 0;       // RMS reprojection error over their corners
+};
+
+/// nullopt when none of `tags` is in `detections` or the best pose's error
+/// exceeds options.max_rms_px. A tag id detected more than once is not used
+/// (an ambiguity a rig must not have).
+std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
+                                         const std::vector<TagDetection>& detections,
+                                         const CameraModel& camera, const RigPoseOptions& options = {});
+
+/// RMS reprojection error (pixels) of the tags' corners at a pose.
+double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
+                        const CameraModel& camera, const Eigen::Isometry3d& camera_from_rig);
+
+}  // namespace c3d::ar

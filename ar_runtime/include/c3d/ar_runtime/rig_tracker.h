@@ -1,0 +1,104 @@
+#pragma once
+// Tracking of a rig frame by frame: detections -> the world board's pose
+// (hence the camera's) and each device's pose in the world frame, smoothed
+// by One Euro filters on the frames' own times, with losing and regaining
+// tracked and reported. Nothing reads a clock: the same frames give the same
+// poses and events.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/one_euro_filter.h"
+#include "c3d/ar_runtime/rig.h"
+#include "c3d/ar_runtime/rig_pose.h"
+#include "c3d/ar_runtime/tag_detector.h"
+
+namespace c3d::ar {
+
+struct TrackerOptions {
+  DetectorOptions detector;
+  RigPoseOptions pose;
+  bool filter = true;
+  /// Position (metres) and rotation (radians) filters. At rest the cutoff is
+  /// min_cutoff; beta raises it with speed so that motion is not delayed.
+  OneEuroParams position_filter{1.5, 20.0, 1.0};
+  OneEuroParams rotation_filter{1.5, 2.0, 1.0};
+  /// A rig not seen for this many consecutive frames is lost (fewer misses
+  /// are bridged: no sample, no event).
+  int lost_after_frames = 3;
+  /// A camera that does not move (on the table): once the world board has
+  /// been seen its pose is kept while the board is hidden.
+  bool static_camera = false;
+};
+
+/// A device with a pose in this frame.
+struct DeviceTrack {
+  std::string device;
+  Eigen::Isometry3d world_from_device = Eigen::Isometry3d::Identity();  // filtered
+  Eigen::Isometry3d raw_world_from_device = Eigen::Isometry3d::Identity();
+  std::vector<int> tags;  // tag ids that gave the pose
+  double rms_px = 0;
+  /// The rig's button marker says pressed (false for a device without one).
+  bool button = false;
+};
+
+/// A change of a rig's tracking state.
+struct TrackingEvent {
+  std::string device;  // a rig device, or the camera device for the world board
+  std::string state;   // "acquired" (first time), "lost", "regained"
+  int missed_frames = 0;  // "lost": frames since last seen; "regained": frames it was gone
+};
+
+struct TrackedFrame {
+  int64_t index = 0;
+  double t = 0;
+  std::vector<TagDetection> detections;  // sorted (TagDetector)
+  /// The camera in the world (OpenCV camera frame: x right, y down, z forward),
+  /// filtered; absent while the world board is not tracked.
+  std::optional<Eigen::Isometry3d> world_from_camera;
+  std::optional<Eigen::Isometry3d> raw_world_from_camera;
+  bool world_visible = false;  // the board was seen in this frame (not held)
+  std::vector<DeviceTrack> devices;  // in the rig's device order
+  std::vector<TrackingEvent> events;
+};
+
+class RigTracker {
+ public:
+  RigTracker(Rig rig, CameraModel camera, TrackerOptions options = {});
+
+  /// Detects and tracks one frame (8-bit gray or BGR, the camera's size).
+  TrackedFrame process(const cv::Mat& image, int64_t index, double t);
+  /// Tracks from given detections (a journal's, to re-run an old session).
+  TrackedFrame process_detections(std::vector<TagDetection> detections, int64_t index, double t);
+
+  const Rig& rig() const { return rig_; }
+  const CameraModel& camera() const { return camera_; }
+  const TrackerOptions& options() const { return options_; }
+  TagDetector& detector() { return detector_; }
+
+ private:
+  struct RigState {
+    enum class Phase { Unseen, Tracked, Missing, Lost } phase = Phase::Unseen;
+    int missed = 0;
+    PoseFilter filter;
+  };
+  /// Advances a rig's state; returns the event it causes, if any.
+  std::optional<TrackingEvent> update(const std::string& name, RigState& s, bool seen);
+  Eigen::Isometry3d smooth(RigState& s, const Eigen::Isometry3d& raw, double t);
+
+  Rig rig_;
+  CameraModel camera_;
+  TrackerOptions options_;
+  TagDetector detector_;
+  RigState world_;
+  std::map<std::string, RigState> devices_;
+  std::optional<Eigen::Isometry3d> held_world_from_camera_, held_raw_;
+};
+
+}  // namespace c3d::ar

@@ -1,0 +1,136 @@
+#include "c3d/ar_runtime/rig_pose.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+
+namespace c3d::ar {
+
+namespace {
+
+struct Correspondences {
+  std::vector<cv::Point3d> object;  // rig frame
+  std::vector<cv::Point2d> image;
+  std::vector<int> ids;
+  std::vector<const RigTag*> tags;
+  std::vector<const TagDetection*> detections;
+};
+
+Correspondences match(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections) {
+  std::map<int, int> count;
+  for (const auto& d : detections) ++count[d.id];
+  Correspondences c;
+  for (const auto& t : tags) {
+    if (count[t.id] != 1) continue;
+    for (const auto& d : detections) {
+      if (d.id != t.id) continue;
+      const auto corners = t.corners();
+      for (int k = 0; k < 4; ++k) {
+        c.object.emplace_back(corners[k].x(), corners[k].y(), corners[k].z());
+        c.image.push_back(d.corners[k]);
+      }
+      c.ids.push_back(t.id);
+      c.tags.push_back(&t);
+      c.detections.push_back(&d);
+    }
+  }
+  return c;
+}
+
+Eigen::Isometry3d to_isometry(const cv::Mat& rvec, const cv::Mat& tvec) {
+  cv::Mat r;
+  cv::Rodrigues(rvec, r);
+  Eigen::Matrix3d R;
+  cv::cv2eigen(r, R);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Eigen::Vector3d(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+  return T;
+}
+
+void to_rvec_tvec(const Eigen::Isometry3d& T, cv::Mat& rvec, cv::Mat& tvec) {
+  cv::Mat r;
+  cv::eigen2cv(Eigen::Matrix3d(T.linear()), r);
+  cv::Rodrigues(r, rvec);
+  tvec = (cv::Mat_<double>(3, 1) << T.translation().x(), T.translation().y(), T.translation().z());
+}
+
+double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+  cv::Mat rvec, tvec;
+  to_rvec_tvec(T, rvec, tvec);
+  std::vector<cv::Point2d> projected;
+  cv::projectPoints(c.object, rvec, tvec, cv::Mat(camera.camera_matrix()), camera.distortion_mat(), projected);
+  double sum = 0;
+  for (std::size_t i = 0; i < projected.size(); ++i) {
+    const cv::Point2d d = projected[i] - c.image[i];
+    sum += d.dot(d);
+  }
+  return std::sqrt(sum / static_cast<double>(projected.size()));
+}
+
+}  // namespace
+
+double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
+                        const CameraModel& camera, const Eigen::Isometry3d& camera_from_rig) {
+  const Correspondences c = match(tags, detections);
+  if (c.object.empty()) return std::numeric_limits<double>::infinity();
+  return rms_of(c, camera, camera_from_rig);
+}
+
+std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
+                                         const std::vector<TagDetection>& detections,
+                                         const CameraModel& camera, const RigPoseOptions& options) {
+  const Correspondences c = match(tags, detections);
+  if (c.ids.empty()) return std::nullopt;
+  const cv::Mat K(camera.camera_matrix());
+  const cv::Mat dist = camera.distortion_mat();
+  Eigen::Isometry3d best = Eigen::Isometry3d::Identity();
+  double best_rms = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.tags.size(); ++i) {
+    const RigTag& tag = *c.tags[i];
+    const double h = 0.5 * tag.size;
+    const std::vector<cv::Point3d> square{{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+    const std::vector<cv::Point2d> seen(c.detections[i]->corners.begin(), c.detections[i]->corners.end());
+    std::vector<cv::Mat> rvecs, tvecs;
+    try {
+      cv::solvePnPGeneric(square, seen, K, dist, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE);
+    } catch (const cv::Exception&) {
+      continue;  // a degenerate quad: the other tags may still give the pose
+    }
+    const Eigen::Isometry3d rig_from_tag = tag.owner_from_tag();
+    for (std::size_t k = 0; k < rvecs.size(); ++k) {
+      const Eigen::Isometry3d candidate = to_isometry(rvecs[k], tvecs[k]) * rig_from_tag.inverse();
+      if (candidate.translation().z() <= 0) continue;
+      const double rms = rms_of(c, camera, candidate);
+      if (rms < best_rms) {
+        best_rms = rms;
+        best = candidate;
+      }
+    }
+  }
+  if (!std::isfinite(best_rms)) return std::nullopt;
+  if (options.refine) {
+    cv::Mat rvec, tvec;
+    to_rvec_tvec(best, rvec, tvec);
+    cv::solvePnPRefineLM(c.object, c.image, K, dist, rvec, tvec,
+                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-10));
+    const Eigen::Isometry3d refined = to_isometry(rvec, tvec);
+    const double rms = rms_of(c, camera, refined);
+    if (rms <= best_rms) {
+      best = refined;
+      best_rms = rms;
+    }
+  }
+  if (best_rms > options.max_rms_px) return std::nullopt;
+  RigPose pose;
+  pose.camera_from_rig = best;
+  pose.tags = c.ids;
+  std::sort(pose.tags.begin(), pose.tags.end());
+  pose.rms_px = best_rms;
+  return pose;
+}
+
+}  // namespace c3d::ar

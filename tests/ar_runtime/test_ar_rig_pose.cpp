@@ -1,0 +1,98 @@
+// Rig poses from painted frames: the whole board, partial views (tags cut
+// off or covered), the pen and the PIP in the world frame.
+#include "ar_test_support.h"
+#include "c3d/ar_runtime/rig_pose.h"
+#include "c3d/ar_runtime/rig_tracker.h"
+#include "c3d/ar_runtime/tag_detector.h"
+
+namespace c3d::ar {
+namespace {
+
+using test::example_rig;
+using test::look_at;
+using test::pose;
+
+struct Views {
+  Rig rig = example_rig();
+  TagScene scene{rig};
+  CameraModel cam = test::test_camera();
+  TagDetector detector;
+};
+
+std::vector<TagDetection> without(std::vector<TagDetection> ds, const std::vector<int>& ids) {
+  std::erase_if(ds, [&](const TagDetection& d) { return std::find(ids.begin(), ids.end(), d.id) != ids.end(); });
+  return ds;
+}
+
+TEST(ArRigPose, WorldBoardPoseAtHalfAMetreWithinAMillimetre) {
+  Views v;
+  const auto world_from_camera = look_at({0.1, -0.35, 0.35}, {0, 0, 0});
+  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  const auto p = estimate_rig_pose(v.rig.world, ds, v.cam);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->tags, (std::vector<int>{0, 1, 2, 3}));
+  const Eigen::Isometry3d got = p->camera_from_rig.inverse();
+  EXPECT_LT((got.translation() - world_from_camera.translation()).norm(), 0.001);
+  EXPECT_LT(test::angle_deg(got.linear(), world_from_camera.linear()), 0.1);
+  EXPECT_LT(p->rms_px, 0.3);
+}
+
+TEST(ArRigPose, PartialViewsOfTheBoardGiveTheSamePose) {
+  Views v;
+  const auto world_from_camera = look_at({-0.05, -0.3, 0.4}, {0.02, 0.01, 0});
+  const auto all = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  for (const auto& hidden : std::vector<std::vector<int>>{{0}, {1, 2}, {0, 1, 3}, {0, 2, 3}}) {
+    const auto p = estimate_rig_pose(v.rig.world, without(all, hidden), v.cam);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_EQ(p->tags.size(), 4 - hidden.size());
+    const Eigen::Isometry3d got = p->camera_from_rig.inverse();
+    // One 8 cm tag alone at half a metre: a few millimetres; more tags: better.
+    EXPECT_LT((got.translation() - world_from_camera.translation()).norm(), hidden.size() == 3 ? 0.006 : 0.002)
+        << "hidden " << hidden.size();
+    EXPECT_LT(test::angle_deg(got.linear(), world_from_camera.linear()), hidden.size() == 3 ? 0.6 : 0.3);
+  }
+  EXPECT_FALSE(estimate_rig_pose(v.rig.world, without(all, {0, 1, 2, 3}), v.cam).has_value());
+}
+
+TEST(ArRigPose, BoardCutByTheImageEdgeStillGivesThePose) {
+  Views v;
+  // Looking past the board: tags 0 and 2 leave the image on the left.
+  const auto world_from_camera = look_at({0.2, -0.3, 0.3}, {0.2, 0.05, 0});
+  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  const auto p = estimate_rig_pose(v.rig.world, ds, v.cam);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_LT(p->tags.size(), 4u);
+  const Eigen::Isometry3d got = p->camera_from_rig.inverse();
+  EXPECT_LT((got.translation() - world_from_camera.translation()).norm(), 0.004);
+}
+
+TEST(ArRigPose, PenTipAndPipInTheWorldFrame) {
+  Views v;
+  TrackerOptions o;
+  o.filter = false;
+  RigTracker tracker(v.rig, v.cam, o);
+  const auto world_from_camera = look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
+  const std::map<std::string, Eigen::Isometry3d> truth{{"pen0", pose({-0.12, 0.05, 0.06}, 25)},
+                                                       {"pip0", pose({0.1, -0.14, 0.03}, -15, {1, 0.2, 0})}};
+  const auto f = tracker.process(test::paint_rig(v.scene, v.cam, world_from_camera, truth), 0, 0.0);
+  ASSERT_TRUE(f.world_from_camera.has_value());
+  ASSERT_EQ(f.devices.size(), 2u);
+  for (const auto& d : f.devices) {
+    const auto& expected = truth.at(d.device);
+    // The pen's origin is its tip, 7 cm ahead of its tag.
+    EXPECT_LT((d.world_from_device.translation() - expected.translation()).norm(), 0.002) << d.device;
+    EXPECT_LT(test::angle_deg(d.world_from_device.linear(), expected.linear()), 1.0) << d.device;
+  }
+}
+
+TEST(ArRigPose, RejectsAPoseThatDoesNotFitTheCorners) {
+  Views v;
+  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, look_at({0, -0.3, 0.35}, {0, 0, 0}), {}));
+  // A rig that claims tag 1 is where tag 0 is: no pose fits all corners.
+  std::vector<RigTag> wrong = v.rig.world;
+  wrong[1].center = wrong[0].center + Vec3(0.03, 0, 0);
+  EXPECT_FALSE(estimate_rig_pose(wrong, ds, v.cam).has_value());
+}
+
+}  // namespace
+}  // namespace c3d::ar
