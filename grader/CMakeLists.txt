@@ -2,8 +2,9 @@
 # sim's renderer; never a camera.
 file(GLOB C3D_GRADER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 if(C3D_GRADER_SOURCES)
+  find_package(SQLite3 REQUIRED)  # the gradebook
   c3d_add_library(grader SOURCES ${C3D_GRADER_SOURCES})
-  target_link_libraries(c3d_grader PUBLIC c3d::core c3d::sim)
+  target_link_libraries(c3d_grader PUBLIC c3d::core c3d::sim PRIVATE SQLite::SQLite3)
   file(GLOB C3D_GRADER_TOOLS CONFIGURE_DEPENDS tools/*.cpp)
   if(C3D_GRADER_TOOLS)
     find_package(CLI11 REQUIRED)

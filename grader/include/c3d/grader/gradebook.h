@@ -1,0 +1,61 @@
+#pragma once
+// The gradebook (issue 7, item 4): one SQLite file holding students (from the
+// session header's `student`), exercises (by id and file digest), gradings (one
+// per c3d-grade run), attempts (one per session graded) and task results.
+// Nothing is updated or deleted: re-grading adds a grading with new attempts,
+// so the history stays; the class overview reads the latest attempt of each
+// student and exercise. Schema in docs/grader.md "Gradebook".
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "c3d/core/errors.h"
+#include "c3d/grader/exercise.h"
+#include "c3d/grader/grade_result.h"
+
+struct sqlite3;
+
+namespace c3d::grader {
+
+class GradebookError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// One row of the class overview: a student's latest attempt at an exercise.
+struct GradebookEntry {
+  std::string student, exercise, title;
+  int64_t grading = 0;       // the run that made it (1, 2, ...)
+  int attempts = 0;          // how many times this student's sessions for it were graded
+  bool graded = false;
+  std::string error, session;
+  double score = 0, max_score = 0;
+  std::vector<std::pair<std::string, std::string>> tasks;  // name, status
+  std::vector<std::string> notes;                          // per task
+};
+
+class Gradebook {
+ public:
+  /// Opens or creates the file. Throws GradebookError (not a gradebook, newer version).
+  explicit Gradebook(const std::string& path);
+  ~Gradebook();
+  Gradebook(const Gradebook&) = delete;
+  Gradebook& operator=(const Gradebook&) = delete;
+
+  /// Stores one grading run (one transaction); returns its number.
+  int64_t record(const Exercise& exercise, const std::vector<SessionResult>& results);
+  /// The latest attempt per student and exercise, sorted by exercise, then student.
+  std::vector<GradebookEntry> overview() const;
+  /// Number of gradings stored.
+  int64_t gradings() const;
+
+ private:
+  sqlite3* db_ = nullptr;
+};
+
+/// `c3d-grade report`: the class overview of a gradebook as HTML in `dir`
+/// (index.html). Throws GradebookError.
+void write_gradebook_report(const std::string& gradebook_path, const std::string& dir);
+
+}  // namespace c3d::grader

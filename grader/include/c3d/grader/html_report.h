@@ -1,0 +1,37 @@
+#pragma once
+// The teachers' report (issue 7, item 5): `DIR/index.html` with the class
+// table (score and status per task), and per student `DIR/<student>.html` with
+// each task's status, judged object, error and note, a rendered picture of the
+// final construction with the judged object highlighted (sim's renderer, when
+// the build has it), and an SVG plot of the curvature along the task's curve
+// for curvature tasks.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "c3d/core/construction.h"
+#include "c3d/grader/grading.h"
+
+namespace c3d::grader {
+
+struct ReportOptions {
+  bool pictures = true;  // PNGs through the renderer
+  int picture_width = 640, picture_height = 480;
+};
+
+/// Writes the report; `finals` as grade_batch gives them. Throws c3d::Error
+/// when a file cannot be written.
+void write_html_report(const std::string& dir, const PreparedExercise& exercise,
+                       const std::vector<SessionResult>& results,
+                       const std::vector<std::shared_ptr<Construction>>& finals, const ReportOptions& options = {});
+
+/// A file name for a student's page: letters, digits, '-' and '_' kept, the rest '_'.
+std::string page_name(const std::string& student, std::size_t index);
+
+/// The SVG plot of curvature kappa (1/m) against arc length along `curve`,
+/// with the point nearest `at` marked and, if `student_kappa` > 0, that value
+/// dashed. Empty when the curve has no curvature to plot.
+std::string curvature_plot_svg(const CurveGeometry& curve, const Vec3& at, double student_kappa,
+                               const std::string& title);
+
+}  // namespace c3d::grader

@@ -1,0 +1,255 @@
+#include "diagnosis.h"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "c3d/core/construction.h"
+#include "c3d/core/errors.h"
+#include "c3d/grader/value_match.h"
+
+namespace c3d::grader {
+
+namespace {
+
+using nlohmann::json;
+
+struct Confusion {
+  std::vector<json> commands;  // the last makes the candidate object
+  std::string note;
+};
+
+const std::map<std::string, std::string, std::less<>>& concept_names() {
+  static const std::map<std::string, std::string, std::less<>> names{
+      {"curvature_center", "curvature centre"},
+      {"meusnier_point", "Meusnier point (centre of the osculating sphere)"},
+      {"curvature_plane", "curvature (osculating) plane"},
+      {"normal_plane", "normal plane"},
+      {"rectifying_plane", "rectifying plane"},
+      {"tangent", "tangent"},
+      {"curvature_axis", "curvature axis"},
+      {"curvature_circle", "curvature circle"},
+      {"osculating_sphere", "osculating sphere"},
+      {"frenet_frame", "Frenet frame"},
+      {"curvature", "curvature"},
+      {"curvature_radius", "radius of curvature"},
+      {"torsion", "torsion"},
+  };
+  return names;
+}
+
+json with_op(const json& base, const std::string& op, const std::string& id) {
+  json c = {{"op", op}, {"curve", base["curve"]}, {"point", base["point"]}, {"id", id}};
+  return c;
+}
+
+std::string point_name(const json& expect) {
+  return expect.contains("point") && expect["point"].is_string() ? expect["point"].get<std::string>() : "the point";
+}
+
+/// The confusions of a curve-and-point op, evaluated at the task's point.
+std::vector<Confusion> curve_point_confusions(const json& e) {
+  const std::string op = e["op"].get<std::string>();
+  const std::string at = " at " + point_name(e);
+  const auto& names = concept_names();
+  std::vector<Confusion> out;
+  auto same_kind_ops = [&](std::initializer_list<const char*> ops) {
+    for (const char* other : ops)
+      if (op != other)
+        out.push_back({{with_op(e, other, "__cand")}, "this is the " + names.at(other) + at + ", not the " + names.at(op)});
+  };
+  const json c_center = with_op(e, "curvature_center", "__cc");
+  const json c_plane = with_op(e, "curvature_plane", "__cp");
+  if (op == "curvature_center" || op == "meusnier_point") same_kind_ops({"curvature_center", "meusnier_point"});
+  if (op == "curvature_plane" || op == "normal_plane" || op == "rectifying_plane")
+    same_kind_ops({"curvature_plane", "normal_plane", "rectifying_plane"});
+  if (op == "curvature" || op == "curvature_radius" || op == "torsion")
+    same_kind_ops({"curvature", "curvature_radius", "torsion"});
+  if (op == "tangent" || op == "curvature_axis") {
+    same_kind_ops({"tangent", "curvature_axis"});
+    out.push_back({{c_center, {{"op", "line"}, {"through", json::array({e["point"], "__cc"})}, {"id", "__cand"}}},
+                   "this is the principal normal" + at + " (the line through it and the curvature centre), not the " + names.at(op)});
+    out.push_back({{c_plane, {{"op", "line_normal_to_plane"}, {"plane", "__cp"}, {"point", e["point"]}, {"id", "__cand"}}},
+                   "this is the binormal" + at + ", not the " + names.at(op)});
+  }
+  if (op == "osculating_sphere") {
+    out.push_back({{c_center, {{"op", "sphere"}, {"center", "__cc"}, {"point", e["point"]}, {"id", "__cand"}}},
+                   "this sphere is centred at the curvature centre" + at +
+                       "; the osculating sphere's centre is the Meusnier point"});
+  }
+  return out;
+}
+
+std::vector<Confusion> sweep_confusions(const json& e) {
+  const std::string op = e["op"].get<std::string>();
+  std::vector<Confusion> out;
+  auto negated = [&](const json& base) -> std::optional<json> {
+    json c = base;
+    for (const char* f : {"parameter", "height"})
+      if (c.contains(f) && c[f].is_number()) {
+        c[f] = -c[f].get<double>();
+        return c;
+      }
+    return std::nullopt;
+  };
+  auto handedness = [&](const json& base) {
+    for (const char* f : {"parameter", "height"})
+      if (base.contains(f) && base[f].is_number()) return base[f].get<double>() > 0 ? "right" : "left";
+    return "right";
+  };
+  if (op == "helix" || op == "helical_sweep") {
+    if (auto c = negated(e)) {
+      json cand = *c;
+      cand["id"] = "__cand";
+      const std::string want = handedness(e), got = want == std::string("right") ? "left" : "right";
+      out.push_back(Confusion{std::vector<json>{cand}, std::string("this is ") + (got == "left" ? "a left" : "a right") + "-handed " +
+                                 (op == "helix" ? "helix" : "helical sweep") + "; the task asks for a " + want + "-handed one"});
+    }
+  }
+  auto add = [&](const json& command, const std::string& note) {
+    out.push_back(Confusion{std::vector<json>{command}, note});
+  };
+  if (op == "helical_sweep" || op == "revolve") {
+    json c = {{"op", "general_sweep"}, {"path", e["axis"]}, {"id", "__cand"}};
+    c["profiles"] = json::array({e["profile"]});
+    add(c, "this is a translation sweep of the profile along the axis, not a rotation about it");
+  }
+  if (op == "helical_sweep") {
+    json c = {{"op", "revolve"}, {"profile", e["profile"]}, {"axis", e["axis"]}, {"id", "__cand"}};
+    add(c, "this is a surface of revolution (a rotation without rise), not a helical sweep");
+  }
+  if (op == "general_sweep" && e.contains("profiles") && e["profiles"].is_array() && !e["profiles"].empty()) {
+    json r = {{"op", "revolve"}, {"profile", e["profiles"][0]}, {"axis", e["path"]}, {"id", "__cand"}};
+    add(r, "this is a rotation of the profile about the path (a surface of revolution), not a translation along it");
+  }
+  return out;
+}
+
+/// A scratch construction: the given objects and the task's reference
+/// construction except its last command.
+std::unique_ptr<Construction> scratch(const Exercise& ex, const Task& task) {
+  auto c = std::make_unique<Construction>();
+  for (const auto& g : ex.given) c->apply(g);
+  for (std::size_t i = 0; i + 1 < task.expect.size(); ++i) c->apply(task.expect[i]);
+  return c;
+}
+
+std::optional<Value> value_of(const Construction& c, const std::string& id) {
+  auto o = c.find(id);
+  if (!o || !o->evaluation.defined()) return std::nullopt;
+  return *o->evaluation.value;
+}
+
+/// The student's object compared with the same op at other points of the
+/// curve: the curvature circle, centre, plane ... of another point, and, for
+/// circles and radii, the radius 1/kappa of another point.
+std::string another_point(const Exercise& ex, const Task& task, const Value& student) {
+  const json& e = task.expect.back();
+  if (!e.contains("curve") || !e.contains("point") || !e["curve"].is_string()) return "";
+  auto c = scratch(ex, task);
+  auto curve_obj = c->find(e["curve"].get<std::string>());
+  if (!curve_obj || !curve_obj->evaluation.defined()) return "";
+  const CurvePtr curve = as_curve(*curve_obj->evaluation.value);
+  const auto p_ref = value_of(*c, e["point"].get<std::string>());
+  if (!curve || !p_ref || !std::holds_alternative<PointValue>(*p_ref)) return "";
+  const Vec3 p = std::get<PointValue>(*p_ref).point;
+  const double t0 = curve->first_parameter(), t1 = curve->last_parameter();
+  const Vec3 start = curve->point(t0);
+  c->apply({{"op", "point_on"}, {"object", e["curve"]}, {"near", {start.x(), start.y(), start.z()}}, {"id", "__q"}});
+  json cand = e;
+  cand["point"] = "__q";
+  cand["id"] = "__cand";
+  c->apply(cand);
+  const bool radius_like = kind_of(student) == Kind::Circle || kind_of(student) == Kind::Scalar;
+  if (radius_like) c->apply({{"op", "curvature_radius"}, {"curve", e["curve"]}, {"point", "__q"}, {"id", "__rho"}});
+  // Scores of the candidate at curve parameter t: the whole object, and the
+  // radius alone (circles and scalars against rho there).
+  auto place_q = [&](double t) -> std::optional<Vec3> {
+    const Vec3 q = curve->point(t);
+    c->apply({{"op", "move"}, {"id", "__q"}, {"to", {q.x(), q.y(), q.z()}}});
+    const auto qv = value_of(*c, "__q");
+    if (!qv) return std::nullopt;
+    return std::get<PointValue>(*qv).point;
+  };
+  auto whole_score = [&](double t) {
+    if (!place_q(t)) return HUGE_VAL;
+    const auto v = value_of(*c, "__cand");
+    return v ? match_values(student, *v, task.tolerance).score : HUGE_VAL;
+  };
+  auto radius_score = [&](double t) {
+    if (!place_q(t)) return HUGE_VAL;
+    const auto rho = value_of(*c, "__rho");
+    if (!rho) return HUGE_VAL;
+    const double r = std::get<ScalarValue>(*rho).value;
+    const double s = kind_of(student) == Kind::Circle ? std::get<CircleValue>(student).radius
+                                                      : std::get<ScalarValue>(student).value;
+    return std::abs(s - r) / std::max(task.tolerance.absolute, task.tolerance.relative * std::abs(r));
+  };
+  // Coarse samples, then a golden-section search between the best sample's
+  // neighbours: the match must hold within the task's tolerance.
+  auto search = [&](const std::function<double(double)>& score) -> std::optional<Vec3> {
+    constexpr int kSamples = 96;
+    int best = -1;
+    double best_score = HUGE_VAL;
+    auto param = [&](int i) { return t0 + (t1 - t0) * i / kSamples; };
+    for (int i = 0; i <= kSamples; ++i)
+      if (const double sc = score(param(i)); sc < best_score) best_score = sc, best = i;
+    if (best < 0) return std::nullopt;
+    double a = param(std::max(best - 1, 0)), b = param(std::min(best + 1, kSamples));
+    const double g = 0.6180339887498949;
+    double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = score(x1), f2 = score(x2);
+    for (int it = 0; it < 40; ++it) {
+      if (f1 < f2) b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = score(x1);
+      else a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = score(x2);
+    }
+    const double t = f1 < f2 ? x1 : x2;
+    if (std::min({f1, f2, best_score}) > 1.0) return std::nullopt;
+    if (best_score < std::min(f1, f2)) return place_q(param(best));
+    return place_q(t);
+  };
+  const auto& names = concept_names();
+  const std::string op = e["op"].get<std::string>();
+  const std::string concept_name = names.count(op) ? names.at(op) : op;
+  auto where = [&](const Vec3& at) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "(" << at.x() << ", " << at.y() << ", " << at.z() << "), " << (at - p).norm() << " m from "
+      << point_name(e);
+    return s.str();
+  };
+  if (auto at = search(whole_score); at && (*at - p).norm() > 1e-6)
+    return "this is the " + concept_name + " at another point of the curve " + where(*at);
+  if (radius_like)
+    if (auto at = search(radius_score); at && (*at - p).norm() > 1e-6)
+      return std::string(kind_of(student) == Kind::Circle ? "its radius" : "this value") +
+             " is the radius of curvature 1/kappa at another point of the curve " + where(*at);
+  return "";
+}
+
+}  // namespace
+
+std::string diagnose_confusion(const Exercise& ex, const Task& task, const Value& student) {
+  if (!task.has_expect()) return "";
+  const json& e = task.expect.back();
+  const std::string op = e.value("op", "");
+  std::vector<Confusion> confusions;
+  if (e.contains("curve") && e.contains("point")) confusions = curve_point_confusions(e);
+  else confusions = sweep_confusions(e);
+  try {
+    for (const Confusion& conf : confusions) {
+      auto c = scratch(ex, task);
+      try {
+        for (const auto& cmd : conf.commands) c->apply(cmd);
+      } catch (const Error&) {
+        continue;  // this confusion cannot be built here
+      }
+      auto v = value_of(*c, "__cand");
+      if (v && match_values(student, *v, task.tolerance).matches) return conf.note;
+    }
+    return another_point(ex, task, student);
+  } catch (const Error&) {
+    return "";
+  }
+}
+
+}  // namespace c3d::grader

@@ -1,0 +1,217 @@
+#include "c3d/grader/gradebook.h"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <map>
+
+namespace c3d::grader {
+
+namespace {
+
+constexpr int kGradebookVersion = 1;
+constexpr int kApplicationId = 0x63336762;  // "c3gb"
+
+const char* const kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS students (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE);
+CREATE TABLE IF NOT EXISTS exercises (id INTEGER PRIMARY KEY, name TEXT NOT NULL, title TEXT NOT NULL,
+  digest TEXT NOT NULL, max_score REAL NOT NULL, UNIQUE (name, digest));
+CREATE TABLE IF NOT EXISTS gradings (id INTEGER PRIMARY KEY, exercise_id INTEGER NOT NULL REFERENCES exercises(id),
+  sessions INTEGER NOT NULL, trials INTEGER NOT NULL, seed INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS attempts (id INTEGER PRIMARY KEY, grading_id INTEGER NOT NULL REFERENCES gradings(id),
+  student_id INTEGER NOT NULL REFERENCES students(id), exercise_id INTEGER NOT NULL REFERENCES exercises(id),
+  session TEXT NOT NULL, session_digest TEXT NOT NULL, graded INTEGER NOT NULL, error TEXT NOT NULL,
+  score REAL NOT NULL, max_score REAL NOT NULL, commands INTEGER NOT NULL, work INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS task_results (attempt_id INTEGER NOT NULL REFERENCES attempts(id),
+  task_index INTEGER NOT NULL, name TEXT NOT NULL, status TEXT NOT NULL, points REAL NOT NULL,
+  earned REAL NOT NULL, object_id TEXT NOT NULL, command TEXT NOT NULL, error REAL, field TEXT NOT NULL,
+  trials_held INTEGER NOT NULL, trials INTEGER NOT NULL, drag_states INTEGER NOT NULL,
+  drag_held INTEGER NOT NULL, note TEXT NOT NULL, PRIMARY KEY (attempt_id, task_index));
+)sql";
+
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK)
+      throw GradebookError(std::string("gradebook: ") + sqlite3_errmsg(db));
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement& bind(int i, const std::string& v) {
+    check(sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+    return *this;
+  }
+  Statement& bind(int i, int64_t v) {
+    check(sqlite3_bind_int64(s_, i, v));
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    check(std::isfinite(v) ? sqlite3_bind_double(s_, i, v) : sqlite3_bind_null(s_, i));
+    return *this;
+  }
+  bool step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw GradebookError(std::string("gradebook: ") + sqlite3_errmsg(db_));
+  }
+  void run() {
+    step();
+    reset();
+  }
+  void reset() {
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  int64_t integer(int c) const { return sqlite3_column_int64(s_, c); }
+  double real(int c) const { return sqlite3_column_double(s_, c); }
+  std::string text(int c) const {
+    const auto* p = sqlite3_column_text(s_, c);
+    return p ? reinterpret_cast<const char*>(p) : "";
+  }
+
+ private:
+  void check(int rc) {
+    if (rc != SQLITE_OK) throw GradebookError(std::string("gradebook: ") + sqlite3_errmsg(db_));
+  }
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+void exec(sqlite3* db, const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string m = err ? err : "error";
+    sqlite3_free(err);
+    throw GradebookError("gradebook: " + m);
+  }
+}
+
+int64_t id_of(sqlite3* db, const char* select, const char* insert, const std::vector<std::string>& keys,
+              const std::vector<std::string>& extra) {
+  {
+    Statement s(db, select);
+    for (std::size_t i = 0; i < keys.size(); ++i) s.bind(static_cast<int>(i + 1), keys[i]);
+    if (s.step()) return s.integer(0);
+  }
+  Statement s(db, insert);
+  int i = 1;
+  for (const auto& k : keys) s.bind(i++, k);
+  for (const auto& e : extra) s.bind(i++, e);
+  s.run();
+  return sqlite3_last_insert_rowid(db);
+}
+
+}  // namespace
+
+Gradebook::Gradebook(const std::string& path) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    std::string m = db_ ? sqlite3_errmsg(db_) : "cannot open";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw GradebookError(path + ": " + m);
+  }
+  try {
+    Statement app(db_, "PRAGMA application_id");
+    app.step();
+    const int64_t id = app.integer(0);
+    Statement tables(db_, "SELECT count(*) FROM sqlite_master");
+    tables.step();
+    const bool empty = tables.integer(0) == 0;
+    if (!empty && id != kApplicationId) throw GradebookError(path + ": not a c3d gradebook");
+    exec(db_, "PRAGMA foreign_keys = ON");
+    exec(db_, kSchema);
+    if (empty) {
+      exec(db_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
+      exec(db_, ("INSERT INTO schema_version VALUES (" + std::to_string(kGradebookVersion) + ")").c_str());
+    }
+    Statement v(db_, "SELECT version FROM schema_version");
+    if (!v.step() || v.integer(0) > kGradebookVersion)
+      throw GradebookError(path + ": this gradebook has a newer schema than this c3d-grade reads; use a newer c3d");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+Gradebook::~Gradebook() { sqlite3_close(db_); }
+
+int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& results) {
+  exec(db_, "BEGIN IMMEDIATE");
+  try {
+    const int64_t exercise_id = id_of(db_, "SELECT id FROM exercises WHERE name = ?1 AND digest = ?2",
+                                      "INSERT INTO exercises (name, digest, title, max_score) VALUES (?1, ?2, ?3, ?4)",
+                                      {ex.id, ex.source_digest}, {ex.title, std::to_string(ex.max_score())});
+    Statement g(db_, "INSERT INTO gradings (exercise_id, sessions, trials, seed) VALUES (?1, ?2, ?3, ?4)");
+    g.bind(1, exercise_id).bind(2, static_cast<int64_t>(results.size())).bind(3, static_cast<int64_t>(ex.trials))
+        .bind(4, static_cast<int64_t>(ex.seed)).run();
+    const int64_t grading = sqlite3_last_insert_rowid(db_);
+    Statement a(db_, "INSERT INTO attempts (grading_id, student_id, exercise_id, session, session_digest, graded, "
+                     "error, score, max_score, commands, work) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+    Statement t(db_, "INSERT INTO task_results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
+    for (const auto& r : results) {
+      const int64_t student = id_of(db_, "SELECT id FROM students WHERE name = ?1",
+                                    "INSERT INTO students (name) VALUES (?1)", {r.student}, {});
+      a.bind(1, grading).bind(2, student).bind(3, exercise_id).bind(4, r.path).bind(5, r.session_digest)
+          .bind(6, static_cast<int64_t>(r.graded)).bind(7, r.error).bind(8, r.score).bind(9, r.max_score)
+          .bind(10, static_cast<int64_t>(r.commands)).bind(11, static_cast<int64_t>(r.work)).run();
+      const int64_t attempt = sqlite3_last_insert_rowid(db_);
+      for (std::size_t i = 0; i < r.tasks.size(); ++i) {
+        const auto& x = r.tasks[i];
+        t.bind(1, attempt).bind(2, static_cast<int64_t>(i)).bind(3, x.name).bind(4, std::string(status_name(x.status)))
+            .bind(5, x.points).bind(6, x.earned).bind(7, x.object_id).bind(8, x.command.is_null() ? std::string() : x.command.dump())
+            .bind(9, x.error).bind(10, x.field).bind(11, static_cast<int64_t>(x.trials_held))
+            .bind(12, static_cast<int64_t>(x.trials)).bind(13, static_cast<int64_t>(x.drag_states))
+            .bind(14, static_cast<int64_t>(x.drag_held)).bind(15, x.note).run();
+      }
+    }
+    exec(db_, "COMMIT");
+    return grading;
+  } catch (...) {
+    exec(db_, "ROLLBACK");
+    throw;
+  }
+}
+
+int64_t Gradebook::gradings() const {
+  Statement s(db_, "SELECT count(*) FROM gradings");
+  s.step();
+  return s.integer(0);
+}
+
+std::vector<GradebookEntry> Gradebook::overview() const {
+  std::vector<GradebookEntry> out;
+  Statement s(db_, R"sql(
+    SELECT st.name, e.name, e.title, a.grading_id, a.graded, a.error, a.session, a.score, a.max_score, a.id,
+      (SELECT count(*) FROM attempts b JOIN exercises eb ON eb.id = b.exercise_id
+         WHERE b.student_id = a.student_id AND eb.name = e.name)
+    FROM attempts a JOIN students st ON st.id = a.student_id JOIN exercises e ON e.id = a.exercise_id
+    WHERE a.id = (SELECT max(b.id) FROM attempts b JOIN exercises eb ON eb.id = b.exercise_id
+                  WHERE b.student_id = a.student_id AND eb.name = e.name)
+    ORDER BY e.name, st.name)sql");
+  Statement t(db_, "SELECT name, status, note FROM task_results WHERE attempt_id = ?1 ORDER BY task_index");
+  while (s.step()) {
+    GradebookEntry g;
+    g.student = s.text(0);
+    g.exercise = s.text(1);
+    g.title = s.text(2);
+    g.grading = s.integer(3);
+    g.graded = s.integer(4) != 0;
+    g.error = s.text(5);
+    g.session = s.text(6);
+    g.score = s.real(7);
+    g.max_score = s.real(8);
+    g.attempts = static_cast<int>(s.integer(10));
+    t.bind(1, s.integer(9));
+    while (t.step()) {
+      g.tasks.emplace_back(t.text(0), t.text(1));
+      g.notes.push_back(t.text(2));
+    }
+    t.reset();
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace c3d::grader

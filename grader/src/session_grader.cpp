@@ -1,0 +1,429 @@
+// Grading one session: replay it through core's Replayer (samples-only
+// sessions through the interaction layer), then judge every task on the
+// student's final construction in the given position, in every trial and at
+// the states sampled along the student's drags of given points.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "c3d/core/interaction/interaction_layer.h"
+#include "c3d/core/journal/journal_open.h"
+#include "c3d/core/journal/replay.h"
+#include "c3d/core/state_hash.h"
+#include "c3d/grader/grading.h"
+#include "c3d/grader/value_match.h"
+#include "diagnosis.h"
+
+namespace c3d::grader {
+
+namespace {
+
+constexpr std::size_t kMaxDiagnosed = 6;  // candidates compared with the confusions, closest first
+constexpr std::uintmax_t kMaxSessionFileBytes = std::uintmax_t{512} << 20;
+
+/// A session beyond the grader's bounds, or one whose replay diverged.
+class SessionRejected : public Error {
+ public:
+  using Error::Error;
+};
+
+/// The construction at a state along a drag of a given point.
+struct DragState {
+  double t = 0;
+  int64_t seq = 0;
+  std::string moved;
+  GivenPositions positions;
+  std::map<std::string, std::optional<Value>, std::less<>> values;  // the student's objects then
+};
+
+/// Keeps at most `cap` states spread over the whole session: when full, every
+/// other one is dropped and only every second later state is kept.
+class DragSampler {
+ public:
+  explicit DragSampler(int cap) : cap_(std::max(cap, 2)) {}
+  bool wants() { return (count_++ % stride_) == 0; }
+  void add(DragState s) {
+    states_.push_back(std::move(s));
+    if (static_cast<int>(states_.size()) > cap_) {
+      std::vector<DragState> kept;
+      for (std::size_t i = 0; i < states_.size(); i += 2) kept.push_back(std::move(states_[i]));
+      states_ = std::move(kept);
+      stride_ *= 2;
+    }
+  }
+  const std::vector<DragState>& states() const { return states_; }
+
+ private:
+  int cap_;
+  uint64_t count_ = 0, stride_ = 1;
+  std::vector<DragState> states_;
+};
+
+bool is_editing_op(const std::string& op) {
+  return op == "move" || op == "set" || op == "delete" || op == "undo" || op == "redo";
+}
+
+nlohmann::json without_attributes(nlohmann::json c) {
+  if (c.is_object()) {
+    c.erase("user");
+    c.erase("layer");
+    c.erase("visible");
+  }
+  return c;
+}
+
+std::string file_digest(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxSessionFileBytes) return "";
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return sha256_hex(s.str());
+}
+
+struct Candidate {
+  std::string id;
+  std::optional<Value> value;  // in the given position
+  std::string reason;          // undefined
+  MatchResult given;
+  int trials_held = 0;
+  int drag_states = 0, drag_held = 0;
+  std::optional<DragFailure> drag_failure;
+};
+
+std::string positions_note(const Exercise& ex) {
+  std::string s;
+  for (std::size_t i = 0; i < ex.vary.size(); ++i) {
+    if (i) s += i + 1 == ex.vary.size() ? " and " : ", ";
+    s += ex.vary[i].id;
+  }
+  return s.empty() ? "the given objects" : s;
+}
+
+class SessionGrader {
+ public:
+  SessionGrader(const PreparedExercise& prep, const GradeLimits& limits, SessionResult& r)
+      : prep_(prep), ex_(prep.exercise), limits_(limits), r_(r), sampler_(limits.max_drag_states),
+        c_(std::make_shared<Construction>()) {
+    given_ids_.insert(ex_.given_ids.begin(), ex_.given_ids.end());
+    for (const auto& [id, p] : prep_.given_positions) movable_.push_back(id);
+  }
+
+  void replay(const journal::JournalReader& reader) {
+    if (reader.record_count() > limits_.max_records)
+      throw SessionRejected("the session has " + std::to_string(reader.record_count()) +
+                            " records, more than the grader's bound of " + std::to_string(limits_.max_records));
+    std::size_t commands = 0, samples = 0;
+    reader.for_each(0, [&](std::size_t, const journal::Record& rec) {
+      if (std::holds_alternative<journal::CommandRecord>(rec)) ++commands;
+      else if (std::holds_alternative<journal::Sample>(rec)) ++samples;
+      return true;
+    });
+    if (commands > limits_.max_commands)
+      throw SessionRejected("the session has " + std::to_string(commands) + " commands, more than the grader's bound of " +
+                            std::to_string(limits_.max_commands));
+    journal::ReplayOptions options;
+    options.verify = true;
+    std::unique_ptr<interaction::InteractionLayer> layer;
+    journal::SampleSink sample_sink;
+    if (commands == 0 && samples > 0) {
+      // A session of samples only: the interaction layer derives the commands.
+      r_.warnings.push_back("a session of tracker samples only: its commands were derived by the interaction layer");
+      interaction::InteractionOptions lo;
+      lo.record_hashes = false;
+      layer = std::make_unique<interaction::InteractionLayer>(*c_, lo);
+      sample_sink = [&](const journal::Sample& s) {
+        charge(1);
+        auto out = layer->feed(s);
+        for (const auto& rec : out.commands) {
+          CommandOutcome outcome;
+          if (rec.command.contains("id") && rec.command["id"].is_string()) outcome.id = rec.command["id"].get<std::string>();
+          on_command(rec, outcome, false);
+        }
+      };
+    }
+    journal::Replayer replayer(reader, *c_, options, journal::as_fast_as_possible(), sample_sink);
+    replayer.set_command_sink([&](const journal::CommandRecord& rec, const CommandOutcome& outcome) {
+      on_command(rec, outcome, true);
+    });
+    const journal::ReplayResult& res = replayer.advance();
+    r_.records = res.records;
+    if (res.divergence) throw SessionRejected(res.divergence->describe());
+  }
+
+  void grade() {
+    for (const auto& id : place_given(*c_, prep_.given_positions))
+      r_.warnings.push_back("the given point '" + id + "' is no longer in the session (deleted or replaced)");
+    charge(c_->size());
+    std::vector<std::vector<Candidate>> candidates(ex_.tasks.size());
+    for (std::size_t i = 0; i < ex_.tasks.size(); ++i) candidates[i] = find_candidates(ex_.tasks[i], prep_.given_references[i]);
+    run_trials(candidates);
+    run_drag_states(candidates);
+    place_given(*c_, prep_.given_positions);
+    for (std::size_t i = 0; i < ex_.tasks.size(); ++i) r_.tasks.push_back(judge(i, candidates[i]));
+    for (const auto& t : r_.tasks) r_.score += t.earned;
+    r_.graded = true;
+  }
+
+  std::shared_ptr<Construction> construction() const { return c_; }
+
+ private:
+  void charge(uint64_t units) {
+    r_.work += units;
+    if (r_.work > limits_.max_work)
+      throw SessionRejected("grading the session needs more than the grader's bound of " +
+                            std::to_string(limits_.max_work) + " work units (commands and recomputations)");
+  }
+
+  void on_command(const journal::CommandRecord& rec, const CommandOutcome& outcome, bool hashed) {
+    ++r_.commands;
+    charge(1 + outcome.ids.size() + (hashed ? c_->size() : 0));
+    if (r_.commands > limits_.max_commands) throw SessionRejected("too many commands");
+    if (c_->size() > limits_.max_objects)
+      throw SessionRejected("the session makes more than " + std::to_string(limits_.max_objects) +
+                            " objects, the grader's bound");
+    const nlohmann::json command(rec.command);
+    const std::size_t index = r_.commands - 1;
+    if (index < ex_.given.size() && !given_mismatch_ &&
+        without_attributes(command) != without_attributes(ex_.given[index])) {
+      given_mismatch_ = true;
+      r_.warnings.push_back("command " + std::to_string(index + 1) +
+                            " differs from the exercise's given command: the session may not have been made for this exercise");
+    }
+    const std::string op = command.value("op", "");
+    if (!outcome.id.empty() && !is_editing_op(op)) made_by_[outcome.id] = rec.command;
+    if (op == "move" && command.contains("id") && command["id"].is_string()) {
+      const std::string id = command["id"].get<std::string>();
+      if (std::find(movable_.begin(), movable_.end(), id) != movable_.end() && sampler_.wants()) capture(rec, id);
+    }
+  }
+
+  void capture(const journal::CommandRecord& rec, const std::string& moved) {
+    DragState s;
+    s.t = rec.t;
+    s.seq = rec.seq;
+    s.moved = moved;
+    s.positions = read_positions(*c_, movable_);
+    for (const auto& o : c_->objects()) {
+      if (given_ids_.count(o.definition.id)) continue;
+      s.values.emplace(o.definition.id, o.evaluation.value);
+    }
+    charge(c_->size());
+    sampler_.add(std::move(s));
+  }
+
+  std::vector<Candidate> find_candidates(const Task& task, const std::optional<Value>& reference) {
+    std::vector<Candidate> out;
+    for (const auto& o : c_->objects()) {
+      if (given_ids_.count(o.definition.id) || o.evaluation.kind != task.kind) continue;
+      Candidate cand;
+      cand.id = o.definition.id;
+      cand.value = o.evaluation.value;
+      cand.reason = o.evaluation.reason;
+      if (cand.value) {
+        cand.given = task.has_expect() ? match_values(*cand.value, *reference, task.tolerance)
+                                       : match_fields(*cand.value, task.kind, task.fields, task.tolerance);
+      } else {
+        cand.given.mismatch = "undefined: " + cand.reason;
+      }
+      out.push_back(std::move(cand));
+    }
+    return out;
+  }
+
+  void run_trials(std::vector<std::vector<Candidate>>& candidates) {
+    bool any = false;
+    for (std::size_t i = 0; i < ex_.tasks.size(); ++i)
+      for (const auto& cand : candidates[i]) any |= ex_.tasks[i].has_expect() && cand.given.matches;
+    if (!any) return;
+    for (const Trial& trial : prep_.trials) {
+      place_given(*c_, trial.positions);
+      charge(c_->size());
+      for (std::size_t i = 0; i < ex_.tasks.size(); ++i) {
+        const Task& task = ex_.tasks[i];
+        if (!task.has_expect() || !trial.references[i]) continue;
+        for (auto& cand : candidates[i]) {
+          if (!cand.given.matches) continue;
+          auto o = c_->find(cand.id);
+          if (o && o->evaluation.defined() &&
+              match_values(*o->evaluation.value, *trial.references[i], task.tolerance).matches)
+            ++cand.trials_held;
+        }
+      }
+    }
+  }
+
+  void run_drag_states(std::vector<std::vector<Candidate>>& candidates) {
+    if (sampler_.states().empty()) return;
+    bool any = false;
+    for (std::size_t i = 0; i < ex_.tasks.size(); ++i)
+      for (const auto& cand : candidates[i]) any |= ex_.tasks[i].has_expect() && cand.given.matches;
+    if (!any) return;
+    ReferenceScene scene(ex_);
+    for (const DragState& s : sampler_.states()) {
+      scene.place(s.positions);
+      charge(scene.construction().size());
+      for (std::size_t i = 0; i < ex_.tasks.size(); ++i) {
+        const Task& task = ex_.tasks[i];
+        if (!task.has_expect()) continue;
+        const auto ref = scene.reference(task);
+        if (!ref) continue;
+        for (auto& cand : candidates[i]) {
+          if (!cand.given.matches) continue;
+          auto it = s.values.find(cand.id);
+          if (it == s.values.end()) continue;  // not made yet at that state
+          ++cand.drag_states;
+          if (it->second && match_values(*it->second, *ref, task.tolerance).matches) ++cand.drag_held;
+          else if (!cand.drag_failure) cand.drag_failure = DragFailure{s.t, s.seq, s.moved};
+        }
+      }
+    }
+  }
+
+  int trials_for(std::size_t task) const {
+    if (!ex_.tasks[task].has_expect()) return 0;
+    int n = 0;
+    for (const Trial& t : prep_.trials) n += t.references[task].has_value();
+    return n;
+  }
+
+  TaskResult judge(std::size_t index, const std::vector<Candidate>& cands) {
+    const Task& task = ex_.tasks[index];
+    TaskResult t;
+    t.name = task.name;
+    t.points = task.points;
+    t.trials = trials_for(index);
+    if (cands.empty()) {
+      t.status = TaskStatus::Missing;
+      t.note = "no " + std::string(kind_name(task.kind)) + " among the student's objects";
+      return t;
+    }
+    const Candidate* judged = nullptr;
+    auto holds_all = [&](const Candidate& c) { return c.trials_held == t.trials && c.drag_held == c.drag_states; };
+    for (const auto& c : cands)
+      if (c.given.matches && holds_all(c)) { judged = &c; break; }
+    if (!judged)
+      for (const auto& c : cands)
+        if (c.given.matches && (!judged || c.trials_held + c.drag_held > judged->trials_held + judged->drag_held)) judged = &c;
+    if (!judged)
+      for (const auto& c : cands)
+        if (!judged || c.given.score < judged->given.score) judged = &c;
+    t.object_id = judged->id;
+    if (auto it = made_by_.find(judged->id); it != made_by_.end()) t.command = it->second;
+    t.error = judged->given.error;
+    t.field = judged->given.worst_field;
+    t.trials_held = judged->given.matches ? judged->trials_held : 0;
+    t.drag_states = judged->drag_states;
+    t.drag_held = judged->drag_held;
+    t.drag_failure = judged->drag_failure;
+    if (judged->given.matches && holds_all(*judged)) {
+      t.status = TaskStatus::Correct;
+      t.earned = task.points;
+    } else if (judged->given.matches) {
+      t.status = TaskStatus::Static;
+      std::ostringstream note;
+      if (judged->trials_held < t.trials) {
+        note << "placed, not constructed: it matches in the given position but not when " << positions_note(ex_)
+             << (ex_.vary.size() == 1 ? " moves" : " move") << " (held " << judged->trials_held << " of " << t.trials << " trials)";
+      } else {
+        note << "right only at the end: it did not match at " << (judged->drag_states - judged->drag_held) << " of "
+             << judged->drag_states << " states along the drag of " << judged->drag_failure->moved
+             << " (first at t = " << judged->drag_failure->t << " s, command " << judged->drag_failure->seq << ")";
+      }
+      t.note = note.str();
+    } else {
+      t.status = TaskStatus::Wrong;
+      // The object the student most likely meant: the first (closest first)
+      // that is a known confusion, else the closest.
+      std::vector<const Candidate*> order;
+      for (const auto& c : cands) order.push_back(&c);
+      std::stable_sort(order.begin(), order.end(), [](const Candidate* a, const Candidate* b) { return a->given.score < b->given.score; });
+      for (std::size_t k = 0; k < order.size() && k < kMaxDiagnosed; ++k) {
+        if (!order[k]->value) continue;
+        std::string note = diagnose_confusion(ex_, task, *order[k]->value);
+        if (!note.empty()) {
+          judged = order[k];
+          t.note = std::move(note);
+          break;
+        }
+      }
+      t.object_id = judged->id;
+      t.command = nullptr;
+      if (auto it = made_by_.find(judged->id); it != made_by_.end()) t.command = it->second;
+      t.error = judged->given.error;
+      t.field = judged->given.worst_field;
+      if (!t.note.empty()) {
+      } else if (!judged->value) {
+        t.note = "the closest object is undefined: " + judged->reason;
+        t.error = 0;
+      } else {
+        std::ostringstream note;
+        note.precision(4);
+        if (!judged->given.mismatch.empty()) note << judged->given.mismatch;
+        else note << "none of the known confusions; its " << judged->given.worst_field << " is off by " << judged->given.error;
+        t.note = note.str();
+      }
+    }
+    return t;
+  }
+
+  const PreparedExercise& prep_;
+  const Exercise& ex_;
+  const GradeLimits& limits_;
+  SessionResult& r_;
+  DragSampler sampler_;
+  std::shared_ptr<Construction> c_;
+  std::set<std::string, std::less<>> given_ids_;
+  std::vector<std::string> movable_;
+  std::map<std::string, nlohmann::ordered_json, std::less<>> made_by_;
+  bool given_mismatch_ = false;
+};
+
+}  // namespace
+
+SessionResult grade_session(const PreparedExercise& prep, const std::string& path, const GradeLimits& limits,
+                            std::shared_ptr<Construction>* final_state) {
+  SessionResult r;
+  r.path = path;
+  r.student = std::filesystem::path(path).stem().string();
+  r.max_score = prep.exercise.max_score();
+  try {
+    r.session_digest = file_digest(path);
+    auto reader = journal::open_journal_reader(path);
+    const auto header = reader->header();
+    if (auto it = header.fields.find("student"); it != header.fields.end() && it->is_string() && !it->get<std::string>().empty())
+      r.student = it->get<std::string>();
+    if (auto it = header.fields.find("exercise"); it != header.fields.end() && it->is_string() &&
+                                                  it->get<std::string>() != prep.exercise.id)
+      r.warnings.push_back("the session was recorded for exercise '" + it->get<std::string>() + "'");
+    SessionGrader grader(prep, limits, r);
+    grader.replay(*reader);
+    grader.grade();
+    if (final_state) *final_state = grader.construction();
+  } catch (const std::bad_alloc&) {
+    r.graded = false;
+    r.error = "the session needs more memory than the grader allows";
+  } catch (const std::exception& e) {
+    r.graded = false;
+    r.error = e.what();
+  }
+  if (!r.graded) {
+    r.score = 0;
+    r.tasks.clear();
+    for (const Task& task : prep.exercise.tasks) {
+      TaskResult t;
+      t.name = task.name;
+      t.points = task.points;
+      t.status = TaskStatus::Missing;
+      t.note = "the session could not be graded: " + r.error;
+      r.tasks.push_back(std::move(t));
+    }
+  }
+  return r;
+}
+
+}  // namespace c3d::grader
