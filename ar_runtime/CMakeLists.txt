@@ -9,7 +9,7 @@ if(C3D_AR_SOURCES)
   c3d_add_library(ar_runtime SOURCES ${C3D_AR_SOURCES})
   target_include_directories(c3d_ar_runtime SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
   # apriltag is public: the benchmark compares against raw apriltag_detector_detect.
-  target_link_libraries(c3d_ar_runtime PUBLIC c3d::core ${OpenCV_LIBS}
+  target_link_libraries(c3d_ar_runtime PUBLIC c3d::core c3d::sim ${OpenCV_LIBS}
                         apriltag::apriltag apriltag::apriltag-utils Threads::Threads)
   file(GLOB C3D_AR_TOOLS CONFIGURE_DEPENDS tools/*.cpp)
   if(C3D_AR_TOOLS)
