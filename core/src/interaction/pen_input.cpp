@@ -107,7 +107,10 @@ void InteractionLayer::Impl::scene_hold(LayerOutput& out, double t, UserState& u
     emit(out, t, "drag",
          {{"user", u.user}, {"id", *u.press_target}, {"token", u.drag_token}, {"phase", "start"}});
   }
-  const Vec3 to = u.press_point + (tip - u.press_tip);
+  // The point keeps its offset from the tip. Pressed right on the point the
+  // offset is 0 and the point goes exactly where the tip is, so any target is
+  // reached bit for bit (press_point + (tip - press_tip) cannot hit every double).
+  const Vec3 to = tip + (u.press_point - u.press_tip);
   if (u.last_to && *u.last_to == to) return;
   u.last_to = to;
   const std::string id = *u.press_target;

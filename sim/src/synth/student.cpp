@@ -124,7 +124,13 @@ void Student::deselect(int64_t user) {
 
 void Student::click_object(std::size_t line, int64_t user, const std::string& id) {
   const auto tip = tip_for(p_, user, id);
-  if (!tip) fail(line, "the pen cannot point at '" + id + "': other objects are always nearer");
+  if (!tip) {
+    std::string name = id;
+    for (const auto& [script_id, session_id] : ids_)
+      if (session_id == id) name = script_id;
+    fail(line, "the pen cannot point at '" + name +
+                   "': other objects are always nearer (a point at the same place?)");
+  }
   p_.click(user, *tip);
 }
 
@@ -398,19 +404,26 @@ void Student::drag(const std::vector<ScriptCommand>& moves, int64_t user) {
   set_point_mode(user, false);
   const auto tip0 = tip_for(p_, user, sid);
   if (!tip0) fail(line, "the pen cannot point at '" + sid + "' to drag it");
-  // The layer moves the point to p0 + (tip - tip0): find the tip whose sum is
-  // the script's target exactly (it is next to tip0 + (to - p0)).
+  // The layer moves the point to tip + (p0 - tip0): find the tip that gives
+  // the script's target exactly (tip0 is p0 itself wherever the pen picks it
+  // there; then the tip is the target).
+  const Vec3 offset = p0 - *tip0;
   std::vector<Vec3> path;
   for (const auto& m : moves) {
     const auto& to = m.command["to"];
-    Vec3 target(to[0].get<double>(), to[1].get<double>(), to[2].get<double>());
-    Vec3 tip = *tip0 + (target - p0);
-    for (int c = 0; c < 3; ++c)
-      for (int k = 0; k < 64; ++k) {
-        const double got = p0[c] + (tip[c] - (*tip0)[c]);
+    const Vec3 target(to[0].get<double>(), to[1].get<double>(), to[2].get<double>());
+    Vec3 tip = target - offset;
+    bool hit = true;
+    for (int c = 0; c < 3; ++c) {
+      int k = 0;
+      for (; k < 64; ++k) {
+        const double got = tip[c] + offset[c];
         if (got == target[c]) break;
         tip[c] = std::nextafter(tip[c], got < target[c] ? INFINITY : -INFINITY);
       }
+      hit &= k < 64;
+    }
+    if (!hit) approximate(m.line, "the drag ends within a rounding error of the script's target");
     path.push_back(tip);
   }
   // A drag starts once the tip has moved more than the threshold: a small
