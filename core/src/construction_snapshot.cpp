@@ -47,7 +47,23 @@ using json = nlohmann::json;
 namespace {
 
 constexpr const char* kFormat = "c3d-construction-snapshot";
-constexpr const char* kPlaceholderReason =
+
+/// The mark of an evaluation restored by provenance and not rebuilt yet: the
+/// deleter of its shared_ptr, so that every copy the construction holds
+/// carries it (std::get_deleter) and no value of the evaluation itself (its
+/// kind, its reason) has to double as the mark. `pending` turns false when the
+/// evaluation is rebuilt in place.
+struct PendingRebuild {
+  bool pending = true;
+  void operator()(Evaluation* e) const { delete e; }
+};
+/// Whether `e` is a restored evaluation whose geometry is not rebuilt yet.
+bool pending_rebuild(const std::shared_ptr<const Evaluation>& e) {
+  const auto* mark = std::get_deleter<PendingRebuild>(e);
+  return mark && mark->pending;
+}
+/// What a reader of a pending evaluation sees (it is undefined until rebuilt).
+constexpr const char* kPendingReason =
     "not rebuilt from the checkpoint yet (ConstructionSnapshot::materialize_all)";
 
 [[noreturn]] void fail(const std::string& what) { throw SnapshotError("checkpoint: " + what); }
@@ -352,7 +368,7 @@ std::string ConstructionSnapshot::capture(const Construction& c) {
       if (ch.after.evaluation && !eval_index.count(ch.after.evaluation.get())) {
         const Evaluation& e = *ch.after.evaluation;
         json j{{"kind", std::string(kind_name(e.kind))}};
-        if (!e.defined() && e.reason == kPlaceholderReason)
+        if (pending_rebuild(ch.after.evaluation))
           fail("the construction was restored from a checkpoint and not rebuilt; call "
                "ConstructionSnapshot::materialize_all() before capturing it");
         if (!e.defined()) {
@@ -494,7 +510,9 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
     const json& evals = array_of(member(j, "evaluations"));
     for (std::size_t i = 0; i < evals.size(); ++i) {
       const json& e = evals[i];
-      auto eval = std::make_shared<Evaluation>();
+      const bool by_provenance = !e.contains("reason") && !e.contains("value");
+      auto eval = by_provenance ? std::shared_ptr<Evaluation>(new Evaluation{}, PendingRebuild{})
+                                : std::make_shared<Evaluation>();
       const std::string& kind = text(member(e, "kind"));
       const auto k = kind_from_name(kind);
       if (!k) fail("unknown kind '" + kind + "'");
@@ -515,7 +533,7 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
         b.previous = index_in(member(e, "previous"), i);
         b.fingerprint = text(member(e, "fingerprint"));
         if (e.contains("probe")) b.probe = vec3(e["probe"]);
-        eval->reason = kPlaceholderReason;
+        eval->reason = kPendingReason;
         build = std::move(b);
         ++m.pending;
       }
@@ -690,6 +708,7 @@ void ConstructionSnapshot::materialize(Construction& c, Impl& m, std::size_t eva
   };
   auto done = [&](std::size_t x, const std::shared_ptr<const Evaluation>& rebuilt) {
     *m.evaluations[x] = *rebuilt;  // the placeholder every holder shares
+    std::get_deleter<PendingRebuild>(m.evaluations[x])->pending = false;
     m.builds[x].reset();
     --m.pending;
   };

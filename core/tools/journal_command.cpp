@@ -24,6 +24,7 @@ using namespace c3d::journal;
 struct JournalOptions {
   std::string input, output, key, key_file;
   bool no_checkpoints = false;
+  std::size_t checkpoint_every = journal::kDefaultCheckpointInterval;
 };
 
 /// Exit codes: 0 fine, 1 an error or a journal that is not intact, 3 nothing
@@ -82,9 +83,16 @@ int run_import(const JournalOptions& o) {
     opt.key = read_key(o);
     SqliteJournalWriter writer(o.output, opt);
     created = true;
-    const CopyStats stats = copy_journal(*reader, writer);
+    CopyOptions copy;
+    copy.checkpoint_every = o.checkpoint_every;
+    const CopyStats stats = copy_journal(*reader, writer, copy);
     std::cerr << o.output << ": " << stats.records << " records, " << stats.checkpoints
-              << " checkpoints\n";
+              << " checkpoints";
+    if (stats.made_checkpoints) std::cerr << " (" << stats.made_checkpoints << " made)";
+    std::cerr << "\n";
+    if (!stats.checkpoint_error.empty())
+      std::cerr << o.output << ": note: no checkpoints after that: " << stats.checkpoint_error
+                << "\n";
   } catch (const JournalError& e) {
     if (created) {
       // Our own half-written file: leave nothing that looks like a journal.
@@ -211,6 +219,9 @@ Runner add_journal_command(CLI::App& app) {
   imp->add_option("session", opt->input, "session file (.jsonl)")->required();
   imp->add_option("journal", opt->output, "new journal (.sqlite); must not exist")->required();
   add_key_options(imp, *opt);
+  imp->add_option("--checkpoint-every", opt->checkpoint_every,
+                  "for a session without checkpoints: one after every Nth command (0: none)")
+      ->check(CLI::NonNegativeNumber);
 
   CLI::App* info = sub->add_subcommand("info", "Describe a session");
   info->add_option("journal", opt->input, "journal (.sqlite) or session file (.jsonl)")->required();

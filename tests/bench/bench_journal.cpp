@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_journal_session.h"
 #include "c3d/core/journal/journal_recorder.h"
 #include "c3d/core/journal/sqlite_journal.h"
 
@@ -23,39 +24,7 @@ namespace {
 using namespace c3d::journal;
 namespace fs = std::filesystem;
 
-/// v rounded to a float. Not inlined: GCC 12.2's SLP vectorizer (-O2) was
-/// seen to drop an inlined (double)(float)v pair, leaving v unrounded.
-[[gnu::noinline]] double to_float(double v) { return static_cast<float>(v); }
-
-/// Samples of `users` users' hmd, pen and pip at 120 Hz, t = ns / 1e9; poses
-/// rounded to floats as float trackers deliver them, or full doubles.
-std::vector<Sample> make_samples(std::size_t n, bool float_values, int users = 3) {
-  std::vector<Sample> out;
-  out.reserve(n);
-  const char* names[] = {"hmd", "pen", "pip"};
-  auto r = [&](double v) { return float_values ? to_float(v) : v; };
-  for (int64_t tick = 0; out.size() < n; ++tick) {
-    for (int u = 0; u < users && out.size() < n; ++u) {
-      for (int d = 0; d < 3 && out.size() < n; ++d) {
-        Sample s;
-        const int64_t ns = tick * 8333333 + u * 900000 + d * 250000 + (tick * 7919 % 50000);
-        s.t = static_cast<double>(ns) / 1e9;
-        s.device = names[d];
-        s.device += std::to_string(u);
-        const double a = 0.7 * s.t + 3 * u + d;
-        // A hand's path with tracker noise in the last bits.
-        const double noise = 1e-5 * std::sin(1e4 * s.t + d);
-        s.pos = c3d::Vec3(r(0.5 * u + 0.3 * std::sin(a) + noise), r(1.2 + 0.2 * std::cos(1.3 * a)),
-                          r(0.1 * d + 0.05 * std::sin(2.1 * a) - noise));
-        const double th = 0.4 * a, c = std::cos(th / 2), sn = std::sin(th / 2);
-        s.rot = {r(c), r(0.36 * sn), r(0.48 * sn), r(0.8 * sn)};
-        s.buttons = d == 1 && tick % 60 < 20 ? 1 : 0;
-        out.push_back(std::move(s));
-      }
-    }
-  }
-  return out;
-}
+using c3d::bench::make_samples;
 
 const std::vector<Sample>& samples() {
   static const std::vector<Sample> s = make_samples(100000, true);

@@ -22,6 +22,7 @@
 #include "c3d/core/journal/journal_store.h"
 #include "c3d/core/journal/records.h"
 #include "c3d/core/journal/sqlite_journal.h"
+#include "journal/sample_stream_codec.h"
 
 namespace c3d::journal_test {
 
@@ -253,5 +254,55 @@ class RawDb {
  private:
   sqlite3* db_ = nullptr;
 };
+
+
+/// A row of `sample_chunks`, decoded (schema version 2: chunks in streams).
+struct StoredChunk {
+  int64_t first = 0, last = 0, base = 0;
+  std::vector<journal::sqlite::ChunkSample> samples;
+};
+
+/// Every sample chunk of the file, in order, decoded the way the reader does.
+inline std::vector<StoredChunk> load_chunks(RawDb& db) {
+  std::vector<StoredChunk> out;
+  journal::sqlite::SampleStreamDecoder decoder;
+  for (const auto& row :
+       db.query("SELECT first_idx, last_idx, count, base, data FROM sample_chunks ORDER BY first_idx")) {
+    StoredChunk c;
+    c.first = std::stoll(row[0]);
+    c.last = std::stoll(row[1]);
+    c.base = std::stoll(row[3]);
+    decoder.decode(row[4], c.first, c.last, std::stoll(row[2]), c.base, c.samples);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+/// Replaces every sample chunk with `chunks`, encoded the way the writer
+/// does (each chunk a key chunk where it was one; empty chunks left out):
+/// what someone who read docs/journal.md could do to a file.
+inline void store_chunks(RawDb& db, const std::vector<StoredChunk>& chunks) {
+  db.exec("BEGIN");
+  db.exec("DELETE FROM sample_chunks");
+  journal::sqlite::SampleStreamEncoder e;
+  for (const auto& c : chunks) {
+    if (c.samples.empty()) continue;
+    e.next_chunk(c.base == c.first || c.base == static_cast<int64_t>(c.samples[0].idx));
+    for (const auto& s : c.samples) {
+      journal::Sample x;
+      x.t = s.t;
+      x.pos = Vec3(s.pose[0], s.pose[1], s.pose[2]);
+      x.rot = {s.pose[3], s.pose[4], s.pose[5], s.pose[6]};
+      x.buttons = s.buttons;
+      e.add(s.idx, s.device, x, s.tag.data());
+    }
+    const std::string& data = e.finish();
+    db.exec_blob("INSERT INTO sample_chunks VALUES (" + std::to_string(e.first_idx()) + ", " +
+                     std::to_string(e.last_idx()) + ", " + std::to_string(e.count()) + ", 2, " +
+                     std::to_string(e.base()) + ", ?1)",
+                 data);
+  }
+  db.exec("COMMIT");
+}
 
 }  // namespace c3d::journal_test

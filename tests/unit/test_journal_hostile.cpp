@@ -118,7 +118,10 @@ TEST_F(JournalHostile, RandomlyCorruptedPages) {
 }
 
 TEST_F(JournalHostile, OtherVersionsAndApplications) {
-  EXPECT_REFUSED(edited("UPDATE schema_version SET version = 2"), "newer than this build");
+  EXPECT_REFUSED(edited("UPDATE schema_version SET version = 3"), "newer than this build");
+  // A version-2 file that says it is version 1: the migration runs on
+  // tables it does not expect and the chunks are refused.
+  EXPECT_REFUSED(edited("UPDATE schema_version SET version = 1"), "corrupt");
   EXPECT_REFUSED(edited("UPDATE schema_version SET version = 0"), "not a c3d journal");
   EXPECT_REFUSED(edited("INSERT INTO schema_version VALUES (1)"), "two schema versions");
   EXPECT_REFUSED(edited("UPDATE schema_version SET version = 'one'"), "not an integer");
@@ -172,23 +175,12 @@ TEST_F(JournalHostile, NonFinitePosesAndNonUnitRotations) {
     write_file(path, good);
     {
       RawDb db(path);
-      const auto row = db.query("SELECT first_idx, last_idx, count, data FROM sample_chunks ORDER BY first_idx LIMIT 1")[0];
-      std::vector<sqlite::ChunkSample> samples;
-      sqlite::decode_chunk(row[3], std::stoll(row[0]), std::stoll(row[1]), std::stoll(row[2]), samples);
-      auto& s = samples[3].pose;
+      auto chunks = load_chunks(db);
+      auto& s = chunks[0].samples[3].pose;
       if (which == 0) s[1] = std::numeric_limits<double>::quiet_NaN();
       if (which == 1) s[2] = -std::numeric_limits<double>::infinity();
       if (which == 2) s[3] = 3.0;
-      sqlite::ChunkEncoder e;
-      for (const auto& c : samples) {
-        Sample x;
-        x.t = c.t;
-        x.pos = Vec3(c.pose[0], c.pose[1], c.pose[2]);
-        x.rot = {c.pose[3], c.pose[4], c.pose[5], c.pose[6]};
-        x.buttons = c.buttons;
-        e.add(c.idx, c.device, x, c.tag.data());
-      }
-      db.exec_blob("UPDATE sample_chunks SET data = ?1 WHERE first_idx = " + row[0], e.data());
+      store_chunks(db, chunks);
     }
     EXPECT_REFUSED(path, which == 2 ? "not a unit quaternion" : "not finite");
     const VerifyReport v = verify_journal(SqliteJournalReader(path));

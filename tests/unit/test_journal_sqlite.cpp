@@ -125,11 +125,23 @@ TEST(JournalSqlite, StoresExactlyTheFloatsAsFloats) {
   const SessionData back = read_all(SqliteJournalReader(dir.file("j.sqlite")));
   for (std::size_t i = 0; i < s.records.size(); ++i)
     EXPECT_TRUE(same_record(back.records[i], s.records[i])) << "record " << i;
-  // Float samples: flags, device, time, 7 x 4 bytes, tag = 35 bytes each;
-  // a sample with one double value adds a mask byte and 4 bytes.
-  RawDb raw(dir.file("j.sqlite"));
-  const std::size_t n = sizeof floats / sizeof *floats, m = sizeof doubles / sizeof *doubles;
-  EXPECT_EQ(std::stoul(raw.query("SELECT length(data) FROM sample_chunks")[0][0]), 35 * n + 40 * m);
+  // A value that is exactly a float is coded in 32 bits, one that is not in
+  // 64: a sample of three such values takes at least 10 bytes more when each
+  // is nudged off the float by one double ulp (3 x 29 more bits, less the
+  // 8 bits that say which values are doubles).
+  auto coded_bytes = [](double v) {
+    sqlite::SampleStreamEncoder e;
+    Sample x;
+    x.device = "pen0";
+    x.pos = Vec3(v, v, v);
+    const unsigned char tag[4] = {};
+    e.add(0, 1, x, tag);
+    return e.finish().size();
+  };
+  for (double v : floats) {
+    if (v == 0) continue;
+    EXPECT_GE(coded_bytes(std::nextafter(v, 1e300)), coded_bytes(v) + 10) << v;
+  }
 }
 
 TEST(JournalSqlite, StoresSuccessiveSamplesOfADeviceAsDifferences) {

@@ -6,7 +6,6 @@
 
 #include "c3d/core/journal/journal_verify.h"
 #include "c3d/core/journal/sqlite_journal.h"
-#include "journal/sqlite_sample_codec.h"
 #include "journal_test_support.h"
 
 namespace c3d::journal_test {
@@ -14,41 +13,7 @@ namespace {
 
 using namespace c3d::journal;
 using sqlite::ChunkSample;
-
-struct Chunk {
-  std::vector<ChunkSample> samples;
-};
-
-std::vector<Chunk> load_chunks(RawDb& db) {
-  std::vector<Chunk> out;
-  for (const auto& row : db.query("SELECT first_idx, last_idx, count, data FROM sample_chunks ORDER BY first_idx")) {
-    Chunk c;
-    sqlite::decode_chunk(row[3], std::stoll(row[0]), std::stoll(row[1]), std::stoll(row[2]), c.samples);
-    out.push_back(std::move(c));
-  }
-  return out;
-}
-
-void store_chunks(RawDb& db, const std::vector<Chunk>& chunks) {
-  db.exec("BEGIN");
-  db.exec("DELETE FROM sample_chunks");
-  for (const auto& c : chunks) {
-    if (c.samples.empty()) continue;
-    sqlite::ChunkEncoder e;
-    for (const auto& s : c.samples) {
-      Sample x;
-      x.t = s.t;
-      x.pos = Vec3(s.pose[0], s.pose[1], s.pose[2]);
-      x.rot = {s.pose[3], s.pose[4], s.pose[5], s.pose[6]};
-      x.buttons = s.buttons;
-      e.add(s.idx, s.device, x, s.tag.data());
-    }
-    db.exec_blob("INSERT INTO sample_chunks VALUES (" + std::to_string(e.first_idx()) + ", " +
-                     std::to_string(e.last_idx()) + ", " + std::to_string(e.count()) + ", ?1)",
-                 e.data());
-  }
-  db.exec("COMMIT");
-}
+using Chunk = StoredChunk;
 
 /// Adds `delta` to the index of every record from `from` on.
 void shift(RawDb& db, int64_t from, int64_t delta) {

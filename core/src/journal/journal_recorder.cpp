@@ -19,6 +19,11 @@ Recorder::Recorder(std::unique_ptr<JournalWriter> writer, const SessionHeader& h
   writer_->write_header(header);
   queue_.reserve(options_.queue_capacity + 1);
   thread_ = std::thread([this] { run(); });
+  if (options_.checkpoint_every > 0) {
+    cp_maker_ = std::make_unique<CheckpointMaker>(
+        options_.checkpoint_every, options_.registry ? *options_.registry : OperationRegistry::builtin());
+    cp_thread_ = std::thread([this] { run_checkpoints(); });
+  }
 }
 
 Recorder::~Recorder() {
@@ -123,6 +128,12 @@ void Recorder::record_command(CommandRecord command) {
                          std::to_string(next_seq_) + " (seq counts the commands from 1)");
     wait_for_room(lock);
     ++next_seq_;
+    if (cp_maker_) {
+      std::lock_guard cp_lock(cp_mu_);  // under mu_ too: the shadow sees the commands in seq order
+      cp_commands_.push_back(command);
+      ++cp_queued_;
+      cp_work_.notify_one();
+    }
     push_locked(std::move(command));
   }
 }
@@ -143,6 +154,11 @@ void Recorder::record_checkpoint(Checkpoint checkpoint) {
   if (checkpoint.seq >= next_seq_)
     throw JournalError("checkpoint " + std::to_string(checkpoint.seq) +
                        ": its command has not been recorded");
+  if (options_.checkpoint_every > 0 &&
+      checkpoint.seq % static_cast<int64_t>(options_.checkpoint_every) == 0)
+    throw JournalError("checkpoint " + std::to_string(checkpoint.seq) +
+                       ": the recorder makes the checkpoints of every " +
+                       std::to_string(options_.checkpoint_every) + "th command itself");
   wait_for_room(lock);
   checkpoints_.push_back(std::move(checkpoint));
   ++queued_;
@@ -154,7 +170,49 @@ void Recorder::record(const Record& record) {
   else record_event(std::get<EventRecord>(record));
 }
 
+void Recorder::queue_checkpoint(Checkpoint checkpoint) {
+  std::unique_lock lock(mu_);
+  throw_if_failed_locked();
+  wait_for_room(lock);
+  checkpoints_.push_back(std::move(checkpoint));
+  ++queued_;
+}
+
+void Recorder::run_checkpoints() {
+  bool following = true;  // false once a checkpoint could not be queued
+  std::unique_lock lock(cp_mu_);
+  while (true) {
+    cp_work_.wait(lock, [&] { return cp_stop_ || !cp_commands_.empty(); });
+    if (cp_commands_.empty()) break;  // stopped, and every command followed
+    CommandRecord command = std::move(cp_commands_.front());
+    cp_commands_.pop_front();
+    lock.unlock();
+    std::optional<Checkpoint> cp;
+    std::string error;
+    if (following && (cp = cp_maker_->after(command))) {
+      try {
+        validate_checkpoint(*cp);
+        queue_checkpoint(std::move(*cp));
+      } catch (const JournalError& e) {
+        error = std::string("checkpoint ") + std::to_string(command.seq) + ": " + e.what();
+        cp.reset();
+      }
+    }
+    lock.lock();
+    if (cp) ++cp_made_;
+    if (cp_error_.empty()) cp_error_ = error.empty() ? cp_maker_->error() : error;
+    if (!error.empty()) following = false;
+    ++cp_followed_;
+    cp_done_.notify_all();
+  }
+}
+
 void Recorder::flush() {
+  if (cp_maker_) {  // the checkpoints of the commands queued so far first
+    std::unique_lock cp_lock(cp_mu_);
+    const uint64_t target = cp_queued_;
+    cp_done_.wait(cp_lock, [&] { return cp_followed_ >= target; });
+  }
   std::unique_lock lock(mu_);
   if (!error_.empty()) throw JournalError("the journal's writer failed: " + error_);
   if (closed_) return;
@@ -166,6 +224,14 @@ void Recorder::flush() {
 }
 
 void Recorder::close() {
+  if (cp_thread_.joinable()) {  // follow every recorded command first
+    {
+      std::lock_guard cp_lock(cp_mu_);
+      cp_stop_ = true;
+    }
+    cp_work_.notify_one();
+    cp_thread_.join();
+  }
   {
     std::unique_lock lock(mu_);
     if (closed_) {
@@ -209,6 +275,11 @@ RecorderStats Recorder::stats() const {
   RecorderStats s = stats_;
   s.committed = committed_;
   s.batches = batches_;
+  if (options_.checkpoint_every > 0) {
+    std::lock_guard cp_lock(cp_mu_);
+    s.checkpoints = cp_made_;
+    s.checkpoint_error = cp_error_;
+  }
   return s;
 }
 

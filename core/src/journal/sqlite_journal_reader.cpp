@@ -6,6 +6,7 @@
 #include "c3d/core/journal/sqlite_journal.h"
 #include "journal_json.h"
 #include "sqlite_db.h"
+#include "sample_stream_codec.h"
 #include "sqlite_sample_codec.h"
 #include "sqlite_schema.h"
 
@@ -161,10 +162,11 @@ void SqliteJournalReader::for_each_stored(std::size_t first, const StoredRecordF
   Db& db = *m.db;
   ReadSnapshot snapshot(db);
   // Statements of their own: fn may call the reader again.
+  // From the start of the stream of the chunk holding `first`.
   Stmt chunks(db,
-              "SELECT first_idx, last_idx, count, data FROM sample_chunks WHERE first_idx >= "
-              "(SELECT coalesce(max(first_idx), 0) FROM sample_chunks WHERE first_idx <= ?1) "
-              "ORDER BY first_idx");
+              "SELECT first_idx, last_idx, count, codec, base, data FROM sample_chunks WHERE "
+              "first_idx >= coalesce((SELECT base FROM sample_chunks WHERE first_idx <= ?1 "
+              "ORDER BY first_idx DESC LIMIT 1), 0) ORDER BY first_idx");
   Stmt commands(db,
                 "SELECT idx, seq, t, user, command, hash, digest FROM commands WHERE idx >= ?1 "
                 "ORDER BY idx");
@@ -175,6 +177,7 @@ void SqliteJournalReader::for_each_stored(std::size_t first, const StoredRecordF
   events.bind(1, from);
 
   std::vector<sqlite::ChunkSample> samples;
+  sqlite::SampleStreamDecoder stream;
   std::size_t next_sample = 0;
   int64_t prev_chunk_last = -1;
   bool chunks_done = false;
@@ -193,8 +196,17 @@ void SqliteJournalReader::for_each_stored(std::size_t first, const StoredRecordF
       const int64_t f = chunks.int64(0, "a sample chunk's first index");
       const int64_t l = chunks.int64(1, "a sample chunk's last index");
       if (f <= prev_chunk_last) corrupt("two sample chunks overlap at record " + std::to_string(f));
-      sqlite::decode_chunk(chunks.blob(3, "a sample chunk"), f, l,
-                           chunks.int64(2, "a sample chunk's count"), samples);
+      const int64_t n = chunks.int64(2, "a sample chunk's count");
+      const int64_t codec = chunks.int64(3, "a sample chunk's codec");
+      const int64_t base = chunks.int64(4, "a sample chunk's stream");
+      const std::string_view data = chunks.blob(5, "a sample chunk");
+      if (codec == sqlite::kChunkCodecV2) {
+        stream.decode(data, f, l, n, base, samples);
+      } else if (codec == sqlite::kChunkCodecV1 && base == f) {
+        sqlite::decode_chunk(data, f, l, n, samples);
+      } else {
+        corrupt("the sample chunk at record " + std::to_string(f) + " has an unknown codec");
+      }
       prev_chunk_last = l;
       next_sample = 0;
       while (next_sample < samples.size() && samples[next_sample].idx < first) ++next_sample;

@@ -6,7 +6,7 @@
 #include "c3d/core/journal/sqlite_journal.h"
 #include "journal_json.h"
 #include "sqlite_db.h"
-#include "sqlite_sample_codec.h"
+#include "sample_stream_codec.h"
 #include "sqlite_schema.h"
 
 namespace c3d::journal {
@@ -26,7 +26,7 @@ struct SqliteJournalWriter::Impl {
   std::unique_ptr<Stmt> ins_header, ins_device, ins_chunk, ins_command, ins_event, ins_checkpoint,
       sel_command_digest, ins_chain;
   std::vector<std::pair<std::string, int64_t>> devices;
-  sqlite::ChunkEncoder chunk;
+  sqlite::SampleStreamEncoder chunk;
   Digest last{};
   std::size_t records = 0;
   std::size_t marked = 0;  // records covered by the last chain link
@@ -64,6 +64,9 @@ struct SqliteJournalWriter::Impl {
     for (const auto& [n, id] : devices)
       if (n == name) return id;
     const int64_t id = static_cast<int64_t>(devices.size()) + 1;
+    if (id > sqlite::kMaxStreamDevices)
+      throw JournalError("a journal holds at most " + std::to_string(sqlite::kMaxStreamDevices) +
+                         " devices; '" + name + "' would be one more");
     begin();
     ins_device->bind(1, id).bind_text(2, name).run();
     devices.emplace_back(name, id);
@@ -72,13 +75,17 @@ struct SqliteJournalWriter::Impl {
   void write_chunk() {
     if (chunk.empty()) return;
     begin();
-    const auto& d = chunk.data();
+    const auto& d = chunk.finish();
     ins_chunk->bind(1, static_cast<int64_t>(chunk.first_idx()))
         .bind(2, static_cast<int64_t>(chunk.last_idx()))
         .bind(3, chunk.count())
-        .bind_blob(4, d.data(), d.size())
+        .bind(4, sqlite::kChunkCodecV2)
+        .bind(5, static_cast<int64_t>(chunk.base()))
+        .bind_blob(6, d.data(), d.size())
         .run();
-    chunk.clear();
+    // A chunk continues the stream of the one before until the stream holds
+    // kKeyChunkSamples: a reader decodes at most that many to reach a record.
+    chunk.next_chunk(chunk.since_key() >= sqlite::kKeyChunkSamples);
   }
   void mark(bool closing) {
     begin();
@@ -122,7 +129,9 @@ SqliteJournalWriter::SqliteJournalWriter(const std::string& path, SqliteJournalO
       db, "INSERT INTO header (id, version, fields, digest) VALUES (1, ?1, ?2, ?3)");
   m.ins_device = std::make_unique<Stmt>(db, "INSERT INTO devices (id, name) VALUES (?1, ?2)");
   m.ins_chunk = std::make_unique<Stmt>(
-      db, "INSERT INTO sample_chunks (first_idx, last_idx, count, data) VALUES (?1, ?2, ?3, ?4)");
+      db,
+      "INSERT INTO sample_chunks (first_idx, last_idx, count, codec, base, data) "
+      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   m.ins_command = std::make_unique<Stmt>(
       db,
       "INSERT INTO commands (idx, seq, t, user, command, hash, digest) "

@@ -6,6 +6,7 @@
 #include <sqlite3.h>
 
 #include "c3d/core/journal/journal_store.h"
+#include "sample_bits.h"
 
 namespace c3d::journal::sqlite {
 
@@ -29,9 +30,6 @@ enum : unsigned char {
                       // first: 3 bits each in 3 bytes when all are floats, else 4 bits
                       // each in 4 bytes
 };
-
-constexpr double kMaxNsTime = 9.0e6;  // seconds; |ns| stays below 2^53
-constexpr int64_t kMaxNs = int64_t{1} << 53;
 
 void put_varint(std::string& out, uint64_t v) {
   while (v >= 0x80) {
@@ -66,52 +64,6 @@ int bytes_for(uint64_t v) {
 void put_le(std::string& out, uint64_t bits, int bytes) {
   for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>(bits >> (8 * i)));
 }
-uint64_t bits_of(double d) {
-  uint64_t b;
-  std::memcpy(&b, &d, 8);
-  return b;
-}
-double double_of(uint64_t b) {
-  double d;
-  std::memcpy(&d, &b, 8);
-  return d;
-}
-/// Whether the double is exactly a float, decided on its bits alone (GCC 12's
-/// SLP vectorizer was seen to fold (double)(float)x back to x, so no float
-/// round trip is trusted); if so, the float's bits.
-bool is_float(double d, uint32_t& fbits) {
-  const uint64_t b = bits_of(d);
-  const uint64_t sign = b >> 63;
-  const int e = static_cast<int>((b >> 52) & 0x7FF);
-  const uint64_t m = b & ((uint64_t{1} << 52) - 1);
-  if (e == 0 && m == 0) {  // +-0
-    fbits = static_cast<uint32_t>(sign << 31);
-    return true;
-  }
-  if (e == 0 || e == 0x7FF) return false;  // double subnormals, inf, NaN: kept as doubles
-  const int E = e - 1023;
-  if (E >= -126 && E <= 127) {  // a normal float: 23 mantissa bits
-    if (m & ((uint64_t{1} << 29) - 1)) return false;
-    fbits = static_cast<uint32_t>((sign << 31) | (static_cast<uint64_t>(E + 127) << 23) | (m >> 29));
-    return true;
-  }
-  if (E >= -149 && E < -126) {  // a subnormal float: the bits below 2^-149 must be 0
-    const int kept = E + 149;  // mantissa bits at or above 2^-149
-    if (m & ((uint64_t{1} << (52 - kept)) - 1)) return false;
-    const uint64_t significand = (uint64_t{1} << 52) | m;  // 1.m
-    fbits = static_cast<uint32_t>((sign << 31) | (significand >> (52 - kept)));
-    return true;
-  }
-  return false;
-}
-/// t == ns / 1e9 exactly (bit for bit, so -0 and everything else not exact
-/// stays raw).
-bool time_as_ns(double t, int64_t& ns) {
-  if (!(std::abs(t) < kMaxNsTime)) return false;
-  ns = std::llround(t * 1e9);
-  return bits_of(static_cast<double>(ns) / 1e9) == bits_of(t);
-}
-
 class Cursor {
  public:
   Cursor(std::string_view d, int64_t first) : d_(d), first_(first) {}
@@ -318,10 +270,7 @@ void decode_chunk(std::string_view data, int64_t first_idx, int64_t last_idx, in
     }
     for (int k = 0; k < 7; ++k) {
       if (mask & (1u << k)) {
-        const uint32_t fb = static_cast<uint32_t>(words[k]);
-        float f;
-        std::memcpy(&f, &fb, 4);
-        s.pose[k] = f;
+        s.pose[k] = double_of_float_bits(static_cast<uint32_t>(words[k]));
       } else {
         s.pose[k] = double_of(words[k]);
       }

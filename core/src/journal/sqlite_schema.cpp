@@ -14,7 +14,7 @@ struct Table {
   const char* sql;  // exactly as created (SQLite keeps the text)
 };
 
-// The tables of schema version 1. A later version changes this list and adds
+// The tables of schema version 2. A later version changes this list and adds
 // a migration below.
 const Table kTables[] = {
     {"schema_version", "CREATE TABLE schema_version (version INTEGER NOT NULL)"},
@@ -25,7 +25,7 @@ const Table kTables[] = {
     {"devices", "CREATE TABLE devices (id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE)"},
     {"sample_chunks",
      "CREATE TABLE sample_chunks (first_idx INTEGER PRIMARY KEY, last_idx INTEGER NOT NULL, "
-     "count INTEGER NOT NULL, data BLOB NOT NULL)"},
+     "count INTEGER NOT NULL, codec INTEGER NOT NULL, base INTEGER NOT NULL, data BLOB NOT NULL)"},
     {"commands",
      "CREATE TABLE commands (idx INTEGER PRIMARY KEY, seq INTEGER NOT NULL UNIQUE, t REAL NOT "
      "NULL, user INTEGER NOT NULL, command TEXT NOT NULL, hash TEXT, digest BLOB NOT NULL)"},
@@ -45,17 +45,27 @@ struct Migration {
   int from;
   const char* sql;
 };
-// Version 1 is the first: nothing to migrate yet. Version 2 adds {1, "..."}.
-const std::vector<Migration> kMigrations = {};
+const std::vector<Migration> kMigrations = {
+    // 1 -> 2: sample chunks say how they are coded (`codec`: version 1's are
+    // self-contained, codec 1) and where their stream starts (`base`: a
+    // self-contained chunk is its own). The data is kept as it is.
+    {1,
+     "ALTER TABLE sample_chunks RENAME TO sample_chunks_v1;"
+     "CREATE TABLE sample_chunks (first_idx INTEGER PRIMARY KEY, last_idx INTEGER NOT NULL, "
+     "count INTEGER NOT NULL, codec INTEGER NOT NULL, base INTEGER NOT NULL, data BLOB NOT NULL);"
+     "INSERT INTO sample_chunks (first_idx, last_idx, count, codec, base, data) "
+     "SELECT first_idx, last_idx, count, 1, first_idx, data FROM sample_chunks_v1 ORDER BY first_idx;"
+     "DROP TABLE sample_chunks_v1;"},
+};
 
 void migrate(Db& db, const std::string& path, int version) {
-  while (version < kFormatVersion) {
+  while (version < kSchemaVersion) {
     const Migration* step = nullptr;
     for (const auto& m : kMigrations)
       if (m.from == version) step = &m;
     if (!step)
       throw JournalError(path + ": journal schema version " + std::to_string(version) +
-                         " cannot be upgraded to version " + std::to_string(kFormatVersion) +
+                         " cannot be upgraded to version " + std::to_string(kSchemaVersion) +
                          " by this build");
     Transaction tx(db, "BEGIN IMMEDIATE");
     db.exec(step->sql);
@@ -83,7 +93,7 @@ void check_objects(Db& db, const std::string& path) {
       if (name == t.name) expected = &t;
     if (type != "table" || !expected || s.is_null(3) || s.text(3, "a table's SQL") != expected->sql)
       throw JournalError(path + ": not a c3d journal of schema version " +
-                         std::to_string(kFormatVersion) + ": unexpected " + type + " '" +
+                         std::to_string(kSchemaVersion) + ": unexpected " + type + " '" +
                          name.substr(0, 60) + "'");
     seen.insert(name);
   }
@@ -109,7 +119,7 @@ void create_schema(Db& db, const std::string& digest_algorithm) {
   db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
   for (const auto& t : kTables) db.exec(t.sql);
   Stmt v(db, "INSERT INTO schema_version (version) VALUES (?1)");
-  v.bind(1, int64_t{kFormatVersion}).run();
+  v.bind(1, int64_t{kSchemaVersion}).run();
   Stmt m(db, "INSERT INTO meta (name, value) VALUES (?1, ?2)");
   m.bind_text(1, "digest").bind_text(2, digest_algorithm).run();
   tx.commit();
@@ -140,13 +150,13 @@ void open_schema(std::unique_ptr<Db>& handle, const std::string& path, bool writ
     version = s.int64(0, "the schema version");
     if (s.step()) throw JournalError(path + ": not a c3d journal: it has two schema versions");
   }
-  if (version > kFormatVersion)
+  if (version > kSchemaVersion)
     throw JournalError(path + ": this journal has schema version " + std::to_string(version) +
-                       ", newer than this build of c3d reads (" + std::to_string(kFormatVersion) +
+                       ", newer than this build of c3d reads (" + std::to_string(kSchemaVersion) +
                        "): use a newer c3d");
   if (version < 1)
     throw JournalError(path + ": not a c3d journal: schema version " + std::to_string(version));
-  if (version < kFormatVersion) {
+  if (version < kSchemaVersion) {
     // A reader never changes the file: it upgrades a copy in memory.
     if (!writable) handle = copy_to_memory(db, path);
     migrate(*handle, path, static_cast<int>(version));

@@ -12,7 +12,13 @@ namespace c3d::journal::sqlite {
 /// PRAGMA application_id of every journal ("c3jl").
 inline constexpr int64_t kApplicationId = 0x63336a6c;
 
-/// Creates the schema of kFormatVersion in an empty database and records the
+/// Version of the journal's SQLite schema (docs/journal.md "Opening,
+/// versions, migrations"); the session interchange has its own
+/// (kFormatVersion, the header's version). 1: self-contained sample chunks;
+/// 2: sample chunks in streams (`codec`, `base`).
+inline constexpr int kSchemaVersion = 2;
+
+/// Creates the schema of kSchemaVersion in an empty database and records the
 /// digest algorithm ("sha-256" or "hmac-sha-256").
 void create_schema(Db& db, const std::string& digest_algorithm);
 

@@ -11,10 +11,16 @@
 // recorder appends a "journal_loss" record {"dropped": n, "invalid": m} at
 // that record's time. The recorder never reads a clock for anything it
 // stores; the clock only decides when a batch is committed.
+//
+// Checkpoints: with `checkpoint_every` N (default 64), a third thread follows
+// the recorded commands in a shadow construction (CheckpointMaker) and queues
+// a checkpoint after every N-th command, so that capturing (cost proportional
+// to the history) never runs on the caller's thread.
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -22,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "c3d/core/journal/checkpoint_maker.h"
 #include "c3d/core/journal/journal_store.h"
 
 namespace c3d::journal {
@@ -41,6 +48,11 @@ struct RecorderOptions {
   std::chrono::milliseconds batch_interval{20};
   std::size_t batch_records = 1000;
   FullPolicy samples_when_full = FullPolicy::DropSamples;
+  /// A checkpoint after every command whose seq is a multiple of this (0:
+  /// none but those given to record_checkpoint).
+  std::size_t checkpoint_every = kDefaultCheckpointInterval;
+  /// The operations the recorded commands use (nullptr: the builtin ones).
+  const OperationRegistry* registry = nullptr;
   /// Called on the writer thread after each commit with the number of
   /// records committed so far (monitoring, tests).
   std::function<void(std::size_t committed)> on_commit;
@@ -53,6 +65,11 @@ struct RecorderStats {
   uint64_t committed = 0;        // records committed to the journal
   uint64_t batches = 0;          // transactions committed
   std::size_t max_queue_depth = 0;
+  uint64_t checkpoints = 0;      // checkpoints made by the recorder itself
+  /// Why the recorder stopped making checkpoints ("" if it did not): the
+  /// shadow construction rejected a command or reached another state hash
+  /// than the one recorded.
+  std::string checkpoint_error;
 };
 
 class Recorder {
@@ -70,7 +87,9 @@ class Recorder {
   bool record_sample(Sample sample);
   /// Queue a command (seq 0: the next one), event or checkpoint, waiting for
   /// room if the queue is full. Throw JournalError for an invalid record
-  /// (nothing is queued) or when the writer has failed.
+  /// (nothing is queued) or when the writer has failed. With checkpoint_every
+  /// N, a checkpoint given here for a seq that is a multiple of N is refused
+  /// (the recorder makes that one itself).
   void record_command(CommandRecord command);
   void record_event(EventRecord event);
   void record_checkpoint(Checkpoint checkpoint);
@@ -87,6 +106,9 @@ class Recorder {
 
  private:
   void run();
+  /// The checkpoint thread: follows the commands, queues checkpoints.
+  void run_checkpoints();
+  void queue_checkpoint(Checkpoint checkpoint);
   /// Under the lock: pushes a pending loss record (at time t), then `r`.
   void push_locked(Record&& r);
   void wait_for_room(std::unique_lock<std::mutex>& lock);
@@ -117,6 +139,16 @@ class Recorder {
   uint64_t written_ = 0;                      // records and checkpoints written
   uint64_t committed_ = 0, batches_ = 0;
   std::thread thread_;
+  // The checkpoint thread's side (its own lock: the frame never waits for it).
+  mutable std::mutex cp_mu_;
+  std::condition_variable cp_work_, cp_done_;
+  std::deque<CommandRecord> cp_commands_;
+  uint64_t cp_queued_ = 0, cp_followed_ = 0;  // commands given to / followed by the shadow
+  bool cp_stop_ = false;
+  uint64_t cp_made_ = 0;
+  std::string cp_error_;
+  std::unique_ptr<CheckpointMaker> cp_maker_;
+  std::thread cp_thread_;
 };
 
 }  // namespace c3d::journal

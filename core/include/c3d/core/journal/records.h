@@ -14,7 +14,8 @@
 
 namespace c3d::journal {
 
-/// Version of the session interchange format and of the journal schema.
+/// Version of the session interchange format (the header's "version"). The
+/// SQLite store's schema has a version of its own (docs/journal.md).
 inline constexpr int kFormatVersion = 1;
 
 struct SessionHeader {
