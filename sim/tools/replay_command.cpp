@@ -132,7 +132,8 @@ int run(const ReplayRenderOptions& opt) {
   try {
     reader = journal::open_journal_reader(opt.session);
   } catch (const Error& e) {
-    return fail(opt.session + ": " + e.what());
+    const std::string m = e.what();
+    return fail(m.rfind(opt.session, 0) == 0 ? m : opt.session + ": " + m);
   }
 
   try {

@@ -151,7 +151,7 @@ void emit_overlay(Scene& scene, const ObjectGeometry& g, const Color& color) {
                             .pass = Pass::Overlay,
                             .style = MeshStyle::Wireframe,
                             .lit = false,
-                            .line_width = 1.5f});
+                            .line_width = 2.0f});
   if (g.overlay_lines)
     scene.lines.push_back({.segments = g.overlay_lines, .color = color, .width = 2.5f, .pass = Pass::Overlay});
 }

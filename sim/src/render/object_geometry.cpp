@@ -137,7 +137,7 @@ ObjectGeometry tube_of_curve(const CurveGeometry& c, const DisplayOptions& o, do
   ObjectGeometry g;
   g.tubes = true;
   g.bodies.push_back({share(tube_mesh(s.points, r, 8, s.closed)), std::nullopt});
-  g.overlay_mesh = share(tube_mesh(s.points, r * 2.2, 6, s.closed));
+  g.overlay_mesh = share(tube_mesh(s.points, r * 2.5, 6, s.closed));
   if (comb) g.comb = curvature_comb(c, s, o);
   g.label_anchor = s.points[s.points.size() / 2];
   return g;

@@ -1,0 +1,181 @@
+// The construction scene builder: what each kind of object becomes, the mesh
+// cache (remeshing only what changed), highlight and selection looks, previews.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "c3d/core/construction.h"
+#include "c3d/sim/render/construction_scene.h"
+#include "c3d/sim/render/renderer.h"
+#include "test_helpers.h"
+
+namespace c3d::sim::render {
+namespace {
+
+const char* kScene = R"({"op": "point", "id": "A", "at": [0, 0, 0]}
+{"op": "point", "id": "B", "at": [0.3, 0, 0]}
+{"op": "point", "id": "C", "at": [0, 0.3, 0]}
+{"op": "circle", "id": "k", "through": ["A", "B", "C"]}
+{"op": "point", "id": "D", "at": [0, 0, 0.3]}
+{"op": "sphere", "id": "s", "center": "D", "point": "A"}
+{"op": "plane", "id": "E", "through": ["A", "B", "C"]}
+)";
+
+std::size_t count_pixels(const Image& im, auto pred) {
+  std::size_t n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (pred(im.at(x, y))) ++n;
+  return n;
+}
+
+bool is_white(const uint8_t* p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; }
+bool is_gold(const uint8_t* p) { return p[0] > 150 && p[1] > 100 && p[0] > p[1] + 20 && p[2] < 80; }
+
+TEST(RenderScene, EveryObjectKindOfTheSceneIsDrawnAndStatsCountThem) {
+  Construction c;
+  test::run_scene(c, kScene);
+  ConstructionSceneBuilder b;
+  Scene s = b.build(c, {});
+  EXPECT_EQ(b.last_stats().objects, 7u);
+  EXPECT_EQ(b.last_stats().meshes_built, 7u);
+  EXPECT_GT(s.triangle_count(), 1000u);
+  EXPECT_EQ(s.labels.size(), 4u);  // the four points
+  // The plane is transparent.
+  bool transparent = false;
+  for (const auto& m : s.meshes) transparent |= m.pass == Pass::Transparent && m.color.a < 0.5f;
+  EXPECT_TRUE(transparent);
+}
+
+TEST(RenderScene, ObjectsAreRemeshedOnlyWhenTheyChange) {
+  Construction c;
+  test::run_scene(c, kScene);
+  ConstructionSceneBuilder b;
+  Scene first = b.build(c, {});
+  Scene again = b.build(c, {});
+  EXPECT_EQ(b.last_stats().meshes_built, 0u);
+  EXPECT_EQ(b.last_stats().meshes_reused, 7u);
+  EXPECT_EQ(first.meshes.front().mesh, again.meshes.front().mesh);  // the same shared mesh
+  // Moving D changes D and the sphere only.
+  test::apply(c, R"({"op": "move", "id": "D", "to": [0, 0, 0.25]})");
+  b.build(c, {});
+  EXPECT_EQ(b.last_stats().meshes_built, 2u);
+  EXPECT_EQ(b.last_stats().meshes_reused, 5u);
+  // Undo brings back the old evaluation objects: the same numbers, built again once.
+  test::apply(c, R"({"op": "undo"})");
+  b.build(c, {});
+  EXPECT_EQ(b.last_stats().meshes_built, 2u);
+}
+
+TEST(RenderScene, HighlightIsAWhiteWireframeAndSelectionGold) {
+  Construction c;
+  test::run_scene(c, kScene);
+  ConstructionSceneBuilder b;
+  const Camera cam = frame_construction(c, Intrinsics::from_vertical_fov(45, 320, 240));
+  auto r = make_osmesa_renderer();
+  DisplayState plain;
+  plain.options.labels = false;
+  DisplayState lit = plain;
+  lit.highlight = {"s"};
+  lit.selection = {"E"};  // its rim and two diameters
+  const Image a = r->render(b.build(c, plain), cam);
+  const Image h = r->render(b.build(c, lit), cam);
+  EXPECT_GT(count_pixels(h, is_white), count_pixels(a, is_white) + 200);
+  EXPECT_GT(count_pixels(h, is_gold), count_pixels(a, is_gold) + 100);
+  if (std::getenv("C3D_RENDER_DEBUG")) write_png(h, "/tmp/highlight_selection.png");
+  // The white pixels lie where the sphere is drawn: within its projected disc.
+  Vec2 center;
+  ASSERT_TRUE(cam.project(Vec3(0, 0, 0.3), center));
+  std::size_t inside = 0, total = 0;
+  const double radius_px = 0.3 * cam.intrinsics.fx / cam.to_camera(Vec3(0, 0, 0.3)).z() * 1.2;
+  for (int y = 0; y < h.height; ++y)
+    for (int x = 0; x < h.width; ++x)
+      if (is_white(h.at(x, y)) && !is_white(a.at(x, y))) {
+        ++total;
+        if ((Vec2(x, y) - center).norm() < radius_px) ++inside;
+      }
+  ASSERT_GT(total, 0u);
+  EXPECT_GT(double(inside) / double(total), 0.95);
+}
+
+TEST(RenderScene, PreviewIsDrawnDashedInTheUsersColourAndNotAsAnObject) {
+  Construction c;
+  test::run_scene(c, kScene);
+  auto eval = std::make_shared<const Evaluation>(
+      c.preview(nlohmann::json::parse(R"({"op": "line", "through": ["B", "C"]})")));
+  ASSERT_TRUE(eval->defined());
+  ConstructionSceneBuilder b;
+  DisplayState d;
+  d.previews.push_back({1, "line B C", eval});
+  Scene s = b.build(c, d);
+  EXPECT_EQ(b.last_stats().objects, 7u);
+  bool dashed = false;
+  for (const auto& m : s.meshes)
+    dashed |= m.style == MeshStyle::Dashed && m.color.b > 0.6f && m.color.r < 0.2f;  // user 1 blue
+  EXPECT_TRUE(dashed);
+}
+
+TEST(RenderScene, FalseColourCurvatureGivesPerVertexColours) {
+  Construction c;
+  test::run_scene(c, R"({"op": "point", "id": "P00", "at": [0, 0, 0]}
+{"op": "point", "id": "P01", "at": [0, 1, 0]}
+{"op": "point", "id": "P10", "at": [1, 0, 0]}
+{"op": "point", "id": "P11", "at": [1, 1, 0.5]}
+{"op": "nurbs_surface", "id": "S", "control": [["P00", "P01"], ["P10", "P11"]]}
+)");
+  ConstructionSceneBuilder b;
+  DisplayState d;
+  d.options.surface_coloring = SurfaceColoring::Gaussian;
+  Scene s = b.build(c, d);
+  bool colored = false;
+  for (const auto& m : s.meshes) colored |= !m.mesh->colors.empty();
+  EXPECT_TRUE(colored);
+  // A bilinear patch z = 0.5 u v has K < 0 everywhere: every vertex is blue-ish.
+  for (const auto& m : s.meshes)
+    for (const auto& col : m.mesh->colors) EXPECT_GE(col.b, col.r);
+}
+
+TEST(RenderScene, CurvatureCombHasOneHairPerSampleOnCurvesAndNoneOnLines) {
+  Construction c;
+  test::run_scene(c, kScene);
+  ConstructionSceneBuilder b;
+  DisplayState d;
+  d.options.curvature_comb = true;
+  Scene s = b.build(c, d);
+  std::size_t comb_segments = 0;
+  for (const auto& l : s.lines)
+    if (l.segments && l.width == 1.0f && l.pass == Pass::Opaque) comb_segments += l.segments->size() / 2;
+  EXPECT_GT(comb_segments, 100u);  // circle k: hairs plus the envelope
+}
+
+TEST(RenderScene, UndefinedObjectsAreLeftOutWithoutThrowing) {
+  Construction c;
+  test::run_scene(c, R"({"op": "point", "id": "A", "at": [0, 0, 0]}
+{"op": "point", "id": "B", "at": [1, 0, 0]}
+{"op": "line", "id": "l", "through": ["A", "B"]}
+)");
+  test::apply(c, R"({"op": "move", "id": "B", "to": [0, 0, 0]})");  // l is undefined now
+  ConstructionSceneBuilder b;
+  EXPECT_NO_THROW(b.build(c, {}));
+  EXPECT_EQ(b.last_stats().objects, 2u);
+}
+
+TEST(RenderScene, FramingShowsTheWholeConstruction) {
+  Construction c;
+  test::run_scene(c, kScene);
+  const Camera cam = frame_construction(c, Intrinsics::from_vertical_fov(45, 320, 240));
+  const BBox box = construction_bounds(c);
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner((i & 1) ? box.max.x() : box.min.x(), (i & 2) ? box.max.y() : box.min.y(),
+                      (i & 4) ? box.max.z() : box.min.z());
+    Vec2 px;
+    ASSERT_TRUE(cam.project(corner, px));
+    EXPECT_GE(px.x(), 0);
+    EXPECT_LE(px.x(), 320);
+    EXPECT_GE(px.y(), 0);
+    EXPECT_LE(px.y(), 240);
+  }
+}
+
+}  // namespace
+}  // namespace c3d::sim::render
