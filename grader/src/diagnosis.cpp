@@ -1,6 +1,8 @@
 #include "diagnosis.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <sstream>
 
@@ -41,6 +43,14 @@ const std::map<std::string, std::string, std::less<>>& concept_names() {
 json with_op(const json& base, const std::string& op, const std::string& id) {
   json c = {{"op", op}, {"curve", base["curve"]}, {"point", base["point"]}, {"id", id}};
   return c;
+}
+
+/// "(x, y, z), d m from P" with millimetres.
+std::string place_text(const Vec3& at, const Vec3& p, const std::string& name) {
+  char buf[160];
+  auto z = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f), %.3f m from ", z(at.x()), z(at.y()), z(at.z()), (at - p).norm());
+  return buf + name;
 }
 
 std::string point_name(const json& expect) {
@@ -210,13 +220,7 @@ std::string another_point(const Exercise& ex, const Task& task, const Value& stu
   const auto& names = concept_names();
   const std::string op = e["op"].get<std::string>();
   const std::string concept_name = names.count(op) ? names.at(op) : op;
-  auto where = [&](const Vec3& at) {
-    std::ostringstream s;
-    s.precision(3);
-    s << "(" << at.x() << ", " << at.y() << ", " << at.z() << "), " << (at - p).norm() << " m from "
-      << point_name(e);
-    return s.str();
-  };
+  auto where = [&](const Vec3& at) { return place_text(at, p, point_name(e)); };
   if (auto at = search(whole_score); at && (*at - p).norm() > 1e-6)
     return "this is the " + concept_name + " at another point of the curve " + where(*at);
   if (radius_like)
@@ -226,7 +230,71 @@ std::string another_point(const Exercise& ex, const Task& task, const Value& stu
   return "";
 }
 
+/// The same surface op (principal curvatures, tangent plane, surface normal,
+/// surface frame) at another point of the surface: a grid over the
+/// parameters, then a compass search around the best node.
+std::string another_surface_point(const Exercise& ex, const Task& task, const Value& student) {
+  const json& e = task.expect.back();
+  if (!e.contains("surface") || !e.contains("point") || !e["surface"].is_string() || e.contains("direction")) return "";
+  auto c = scratch(ex, task);
+  auto surface_obj = c->find(e["surface"].get<std::string>());
+  if (!surface_obj || !surface_obj->evaluation.defined()) return "";
+  const SurfacePtr surface = as_surface(*surface_obj->evaluation.value);
+  const auto p_ref = value_of(*c, e["point"].get<std::string>());
+  if (!surface || surface->is_unbounded() || !p_ref || !std::holds_alternative<PointValue>(*p_ref)) return "";
+  const Vec3 p = std::get<PointValue>(*p_ref).point;
+  const ParameterBounds b = surface->bounds();
+  const Vec3 q0 = surface->point(0.5 * (b.u0 + b.u1), 0.5 * (b.v0 + b.v1));
+  c->apply({{"op", "point_on"}, {"object", e["surface"]}, {"near", {q0.x(), q0.y(), q0.z()}}, {"id", "__q"}});
+  json cand = e;
+  cand["point"] = "__q";
+  cand["id"] = "__cand";
+  c->apply(cand);
+  auto score = [&](double u, double v) {
+    u = std::clamp(u, b.u0, b.u1), v = std::clamp(v, b.v0, b.v1);
+    const Vec3 q = surface->point(u, v);
+    c->apply({{"op", "move"}, {"id", "__q"}, {"to", {q.x(), q.y(), q.z()}}});
+    const auto cv = value_of(*c, "__cand");
+    return cv ? match_values(student, *cv, task.tolerance).score : HUGE_VAL;
+  };
+  constexpr int kGrid = 16;
+  double bu = b.u0, bv = b.v0, best = HUGE_VAL;
+  for (int i = 0; i <= kGrid; ++i)
+    for (int j = 0; j <= kGrid; ++j) {
+      const double u = b.u0 + (b.u1 - b.u0) * i / kGrid, v = b.v0 + (b.v1 - b.v0) * j / kGrid;
+      if (const double sc = score(u, v); sc < best) best = sc, bu = u, bv = v;
+    }
+  double du = (b.u1 - b.u0) / kGrid, dv = (b.v1 - b.v0) / kGrid;
+  for (int it = 0; it < 60 && best > 1.0; ++it) {
+    bool improved = false;
+    for (auto [su, sv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+      if (const double sc = score(bu + su * du, bv + sv * dv); sc < best) {
+        best = sc, bu = std::clamp(bu + su * du, b.u0, b.u1), bv = std::clamp(bv + sv * dv, b.v0, b.v1);
+        improved = true;
+      }
+    if (!improved) du /= 2, dv /= 2;
+  }
+  if (best > 1.0) return "";
+  const Vec3 at = surface->point(bu, bv);
+  if ((at - p).norm() < 1e-6) return "";
+  return "this is the same construction at another point of the surface " + place_text(at, p, point_name(e));
+}
+
 }  // namespace
+
+std::string diagnose_fields_confusion(const Task& task, const Value& student) {
+  // A value worked out on paper: the reciprocal (curvature for radius, and
+  // back) is the classic slip.
+  if (task.has_expect() || !std::holds_alternative<ScalarValue>(student)) return "";
+  auto it = task.fields.find("value");
+  if (it == task.fields.end() || !it->is_number()) return "";
+  const double want = it->get<double>(), got = std::get<ScalarValue>(student).value;
+  if (want == 0 || got == 0) return "";
+  const double allowed = std::max(task.tolerance.absolute, task.tolerance.relative * std::abs(1 / want));
+  if (std::abs(got - 1 / want) <= allowed)
+    return "this value is the reciprocal of the expected one (a curvature for a radius of curvature, or back)";
+  return "";
+}
 
 std::string diagnose_confusion(const Exercise& ex, const Task& task, const Value& student) {
   if (!task.has_expect()) return "";
@@ -246,7 +314,9 @@ std::string diagnose_confusion(const Exercise& ex, const Task& task, const Value
       auto v = value_of(*c, "__cand");
       if (v && match_values(student, *v, task.tolerance).matches) return conf.note;
     }
-    return another_point(ex, task, student);
+    std::string note = another_point(ex, task, student);
+    if (note.empty()) note = another_surface_point(ex, task, student);
+    return note;
   } catch (const Error&) {
     return "";
   }

@@ -16,4 +16,8 @@ namespace c3d::grader {
 /// is none of the known confusions.
 std::string diagnose_confusion(const Exercise& exercise, const Task& task, const Value& student);
 
+/// For a task with reference `fields`: a scalar that is the reciprocal of
+/// the expected value. "" otherwise.
+std::string diagnose_fields_confusion(const Task& task, const Value& student);
+
 }  // namespace c3d::grader

@@ -4,6 +4,7 @@
 
 #include "c3d/grader/command_session.h"
 #include "c3d/grader/place_by_eye.h"
+#include "c3d/sim/synth/synthesize.h"
 
 namespace c3d::grader {
 
@@ -71,6 +72,25 @@ SelftestResult run_selftest(const PreparedExercise& prep, const std::string& dir
     out.findings.push_back("the exercise varies nothing (no vary or no trials): a placed answer cannot be told apart");
   }
   expect_status(out, ex, out.placed, "placed", TaskStatus::Static);
+
+  // The reference construction performed with pen and PIP (sim's synthesizer):
+  // the session of samples and derived commands a student's recording would be.
+  const std::string performed_path = (std::filesystem::path(dir) / "performed.sqlite").string();
+  std::filesystem::remove(performed_path);
+  sim::synth::Script script;
+  script.name = ex.id + "-performed";
+  std::size_t line = 0;
+  for (const auto& c : ex.given) script.commands.push_back({++line, nlohmann::ordered_json(c)});
+  for (const auto& c : constructed) script.commands.push_back({++line, nlohmann::ordered_json(c)});
+  try {
+    sim::synth::synthesize_to_file(script, {}, performed_path);
+    out.performed = grade_session(prep, performed_path);
+    out.has_performed = true;
+    expect_status(out, ex, out.performed, "performed", TaskStatus::Correct);
+  } catch (const Error& e) {
+    out.findings.push_back(std::string("note  performed: the reference cannot be performed with pen and PIP (") +
+                           e.what() + "); checked as commands only");
+  }
   return out;
 }
 

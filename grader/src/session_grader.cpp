@@ -109,7 +109,7 @@ class SessionGrader {
   SessionGrader(const PreparedExercise& prep, const GradeLimits& limits, SessionResult& r)
       : prep_(prep), ex_(prep.exercise), limits_(limits), r_(r), sampler_(limits.max_drag_states),
         c_(std::make_shared<Construction>()) {
-    given_ids_.insert(ex_.given_ids.begin(), ex_.given_ids.end());
+    for (const auto& id : ex_.given_ids) to_session_[id] = id;
     for (const auto& [id, p] : prep_.given_positions) movable_.push_back(id);
   }
 
@@ -153,17 +153,31 @@ class SessionGrader {
     const journal::ReplayResult& res = replayer.advance();
     r_.records = res.records;
     if (res.divergence) throw SessionRejected(res.divergence->describe());
+    for (const auto& id : ex_.given_ids) given_ids_.insert(session_id(id));
+  }
+
+  /// The session's id of a given object: a session recorded with pen and
+  /// PIP names objects itself (obj1, ...); the given commands come first, so
+  /// the i-th object the session makes is the i-th given one.
+  const std::string& session_id(const std::string& exercise_id) const {
+    auto it = to_session_.find(exercise_id);
+    return it == to_session_.end() ? exercise_id : it->second;
+  }
+  GivenPositions to_session_ids(const GivenPositions& p) const {
+    GivenPositions out;
+    for (const auto& [id, pos] : p) out.emplace_back(session_id(id), pos);
+    return out;
   }
 
   void grade() {
-    for (const auto& id : place_given(*c_, prep_.given_positions))
+    for (const auto& id : place_given(*c_, to_session_ids(prep_.given_positions)))
       r_.warnings.push_back("the given point '" + id + "' is no longer in the session (deleted or replaced)");
     charge(c_->size());
     std::vector<std::vector<Candidate>> candidates(ex_.tasks.size());
     for (std::size_t i = 0; i < ex_.tasks.size(); ++i) candidates[i] = find_candidates(ex_.tasks[i], prep_.given_references[i]);
     run_trials(candidates);
     run_drag_states(candidates);
-    place_given(*c_, prep_.given_positions);
+    place_given(*c_, to_session_ids(prep_.given_positions));
     for (std::size_t i = 0; i < ex_.tasks.size(); ++i) r_.tasks.push_back(judge(i, candidates[i]));
     for (const auto& t : r_.tasks) r_.score += t.earned;
     r_.graded = true;
@@ -188,17 +202,27 @@ class SessionGrader {
                             " objects, the grader's bound");
     const nlohmann::json command(rec.command);
     const std::size_t index = r_.commands - 1;
-    if (index < ex_.given.size() && !given_mismatch_ &&
-        without_attributes(command) != without_attributes(ex_.given[index])) {
+    const std::string op = command.value("op", "");
+    const bool creates = !outcome.id.empty() && !is_editing_op(op);
+    if (creates && created_ < ex_.given.size()) {
+      to_session_[ex_.given_ids[created_]] = outcome.id;
+      from_session_[outcome.id] = ex_.given_ids[created_];
+    }
+    created_ += creates;
+    const bool same_given = index >= ex_.given.size() ||
+                            without_attributes(command) == without_attributes(ex_.given[index]) ||
+                            (outcome.id != ex_.given_ids[index] && op == ex_.given[index].value("op", ""));
+    if (!same_given && !given_mismatch_) {
       given_mismatch_ = true;
       r_.warnings.push_back("command " + std::to_string(index + 1) +
                             " differs from the exercise's given command: the session may not have been made for this exercise");
     }
-    const std::string op = command.value("op", "");
     if (!outcome.id.empty() && !is_editing_op(op)) made_by_[outcome.id] = rec.command;
     if (op == "move" && command.contains("id") && command["id"].is_string()) {
-      const std::string id = command["id"].get<std::string>();
-      if (std::find(movable_.begin(), movable_.end(), id) != movable_.end() && sampler_.wants()) capture(rec, id);
+      auto it = from_session_.find(command["id"].get<std::string>());
+      if (it != from_session_.end() && std::find(movable_.begin(), movable_.end(), it->second) != movable_.end() &&
+          sampler_.wants())
+        capture(rec, it->second);
     }
   }
 
@@ -207,9 +231,13 @@ class SessionGrader {
     s.t = rec.t;
     s.seq = rec.seq;
     s.moved = moved;
-    s.positions = read_positions(*c_, movable_);
+    for (const auto& id : movable_) {
+      auto o = c_->find(session_id(id));
+      if (o && o->evaluation.defined())
+        if (const auto* p = std::get_if<PointValue>(&*o->evaluation.value)) s.positions.emplace_back(id, p->point);
+    }
     for (const auto& o : c_->objects()) {
-      if (given_ids_.count(o.definition.id)) continue;
+      if (from_session_.count(o.definition.id)) continue;
       s.values.emplace(o.definition.id, o.evaluation.value);
     }
     charge(c_->size());
@@ -241,7 +269,7 @@ class SessionGrader {
       for (const auto& cand : candidates[i]) any |= ex_.tasks[i].has_expect() && cand.given.matches;
     if (!any) return;
     for (const Trial& trial : prep_.trials) {
-      place_given(*c_, trial.positions);
+      place_given(*c_, to_session_ids(trial.positions));
       charge(c_->size());
       for (std::size_t i = 0; i < ex_.tasks.size(); ++i) {
         const Task& task = ex_.tasks[i];
@@ -344,7 +372,8 @@ class SessionGrader {
       std::stable_sort(order.begin(), order.end(), [](const Candidate* a, const Candidate* b) { return a->given.score < b->given.score; });
       for (std::size_t k = 0; k < order.size() && k < kMaxDiagnosed; ++k) {
         if (!order[k]->value) continue;
-        std::string note = diagnose_confusion(ex_, task, *order[k]->value);
+        std::string note = task.has_expect() ? diagnose_confusion(ex_, task, *order[k]->value)
+                                             : diagnose_fields_confusion(task, *order[k]->value);
         if (!note.empty()) {
           judged = order[k];
           t.note = std::move(note);
@@ -381,6 +410,8 @@ class SessionGrader {
   std::vector<std::string> movable_;
   std::map<std::string, nlohmann::ordered_json, std::less<>> made_by_;
   bool given_mismatch_ = false;
+  std::size_t created_ = 0;  // objects the session's commands made so far
+  std::map<std::string, std::string, std::less<>> to_session_, from_session_;
 };
 
 }  // namespace
