@@ -73,6 +73,38 @@ TEST_P(SynthSession, RegeneratingGivesIdenticalBytes) {
   fs::remove(path);
 }
 
+TEST_P(SynthSession, DesktopAndNoisyPerformancesBuildTheSameObjects) {
+  // Off the script's exact positions (the keyboard's 1 cm grid, tracker
+  // noise) the same objects are built: same ops, kinds, defined or not, and
+  // intersections on the script's part.
+  const Script script = read_script_file((kDir / (GetParam() + ".script.jsonl")).string());
+  const auto expected = evaluate(script);
+  SynthOptions desk;
+  desk.desktop = true;
+  SynthOptions noisy;
+  noisy.noise = {.position = 0.0005, .rotation = 0.2, .latency = 0.015, .drop = 0.01};
+  for (const SynthOptions& o : {desk, noisy}) {
+    MemoryJournal j;
+    SynthResult r;
+    ASSERT_NO_THROW(r = synthesize(script, o, j)) << (o.desktop ? "desktop" : "noise");
+    const LayerReplay replay = replay_samples(j.records);
+    ASSERT_EQ(command_text(replay.commands), command_text(commands_of(j.records)));
+    const auto structure = compare_constructions(*expected, *replay.construction, r.ids,
+                                                 {.absolute = 1e300, .relative = 0});
+    EXPECT_FALSE(structure) << *structure;
+    // Free points within the grid's half-diagonal (desktop) or a few sigma (noise).
+    const double bound = o.desktop ? 0.009 : 0.003;
+    for (const ObjectView& v : expected->objects())
+      if (v.definition.op->name == "point") {
+        const auto& a = std::get<PointValue>(*v.evaluation.value).point;
+        const auto w = replay.construction->find(r.ids.at(v.definition.id));
+        ASSERT_TRUE(w && w->evaluation.defined());
+        EXPECT_LT((std::get<PointValue>(*w->evaluation.value).point - a).norm(), bound)
+            << v.definition.id;
+      }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Bundled, SynthSession, ::testing::ValuesIn(session_names()),
                          [](const auto& info) { return info.param; });
 

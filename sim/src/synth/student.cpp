@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "c3d/core/errors.h"
+#include "c3d/core/interaction/desktop_rig.h"
 #include "c3d/core/interaction/input_mapping.h"
 #include "c3d/core/scene_writer.h"
 #include "synth/pointing.h"
@@ -239,6 +240,9 @@ void Student::create_point(const ScriptCommand& sc, int64_t user) {
       approximate(sc.line, "the glued point is clicked at the point itself, not at the script's "
                            "'near' or parameter");
   }
+  const bool glued = cmd["op"] == "point_on";
+  const std::string object = glued ? session_id(sc.line, cmd["object"].get<std::string>()) : "";
+  if (p_.desktop()) at = desktop_point_place(sc.line, user, at, object);
   if (p_.at_any_pip(at)) fail(sc.line, "the point is where the student holds the PIP");
   const std::size_t before = p_.result().command_records.size();
   for (int a = 0; a < kAttempts; ++a) {
@@ -249,8 +253,49 @@ void Student::create_point(const ScriptCommand& sc, int64_t user) {
   if (issued_since(before) != 1)
     fail(sc.line, "clicking in point mode did not make one point (" +
                       layer().view(user).status + ")");
+  const ordered_json& made = p_.result().command_records.back().command;
+  if (made["op"] != cmd["op"] || (glued && made["object"] != object))
+    fail(sc.line, "clicking in point mode made " + made.dump() + ", not a point " +
+                      (glued ? "glued to '" + cmd["object"].get<std::string>() + "'" : "in space"));
   ids_[ref.id] = session().objects().back().definition.id;
   check(sc.line, ref.id);
+}
+
+Vec3 Student::desktop_point_place(std::size_t line, int64_t user, const Vec3& at,
+                                  const std::string& object) {
+  // The virtual pen's grid points around the target, nearest first: the first
+  // whose point is clear of every existing point (a point on top of another
+  // could never be picked again) and, for a glued point, near its object.
+  const double s = interaction::DesktopRig::kStep;
+  const Vec3 base = p_.reachable(user, at);
+  std::vector<Vec3> grid;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k) grid.push_back(base + Vec3(i, j, k) * s);
+  std::stable_sort(grid.begin(), grid.end(), [&](const Vec3& a, const Vec3& b) {
+    return (a - at).norm() < (b - at).norm();
+  });
+  for (const Vec3& g : grid) {
+    Vec3 point = g;
+    if (!object.empty()) {
+      try {
+        const Evaluation e = session().preview(
+            nlohmann::json{{"op", "point_on"}, {"object", object}, {"near", {g.x(), g.y(), g.z()}}});
+        if (!e.defined()) continue;
+        point = std::get<PointValue>(*e.value).point;
+      } catch (const Error&) {
+        continue;
+      }
+      if ((point - g).norm() > 0.7 * layer().options().pick_radius) continue;
+    }
+    bool clear = true;
+    for (const ObjectView& o : session().objects())
+      if (o.evaluation.defined())
+        if (const auto* p = std::get_if<PointValue>(&*o.evaluation.value))
+          clear &= (p->point - point).norm() >= 0.006;
+    if (clear && !p_.at_any_pip(g)) return g;
+  }
+  fail(line, "the virtual pen's grid has no free place for this point near its target");
 }
 
 void Student::create(const ScriptCommand& sc, int64_t user) {
@@ -388,7 +433,40 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
     approximate(sc.line, "index " + std::to_string(*index) + " is reached with Next (" +
                              std::to_string(*index) + " more commands)");
   }
+  if (!exact_ && op->field("index") && op->field("index")->settable)
+    follow_reference_part(sc.line, user, sid, ref.id);
   check(sc.line, ref.id);
+}
+
+namespace {
+
+std::optional<Vec3> bbox_center(const Construction& c, const std::string& id) {
+  auto o = c.find(id);
+  if (!o || !o->evaluation.defined()) return std::nullopt;
+  const ordered_json j = object_to_json(c, *o);
+  if (!j.contains("bbox") || !j["bbox"].is_array()) return std::nullopt;
+  const auto& b = j["bbox"];
+  return Vec3((b[0][0].get<double>() + b[1][0].get<double>()) / 2,
+              (b[0][1].get<double>() + b[1][1].get<double>()) / 2,
+              (b[0][2].get<double>() + b[1][2].get<double>()) / 2);
+}
+
+}  // namespace
+
+void Student::follow_reference_part(std::size_t line, int64_t user, const std::string& sid,
+                                    const std::string& script_id) {
+  // Away from the script's exact positions (noise, the desktop grid) the parts
+  // of an intersection may come in another order: the student presses Next
+  // until the part is the one the script means.
+  auto close = [&] {
+    const auto a = bbox_center(session(), sid), b = bbox_center(reference_, script_id);
+    return !a || !b || (*a - *b).norm() < 0.03;
+  };
+  if (close()) return;
+  select(line, user, {sid});
+  for (int k = 0; k < 8 && !close(); ++k) p_.press_widget(user, "sys:next");
+  deselect(user);
+  approximate(line, "the parts come in another order here: Next chose the script's part");
 }
 
 void Student::drag(const std::vector<ScriptCommand>& moves, int64_t user) {

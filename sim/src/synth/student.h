@@ -56,7 +56,14 @@ class Student {
 
   void create(const ScriptCommand& sc, int64_t user);
   void create_point(const ScriptCommand& sc, int64_t user);
+  /// Desktop mode: the grid point to click for a point near `at` (glued to
+  /// `object` if not empty).
+  Vec3 desktop_point_place(std::size_t line, int64_t user, const Vec3& at,
+                           const std::string& object);
   void set(const ScriptCommand& sc, int64_t user);
+  /// Presses Next until an intersection's part is the script's (inexact mode).
+  void follow_reference_part(std::size_t line, int64_t user, const std::string& sid,
+                             const std::string& script_id);
   void erase(const ScriptCommand& sc, int64_t user);
   void history(const ScriptCommand& sc, int64_t user, bool undo);
 
