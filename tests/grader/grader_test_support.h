@@ -38,10 +38,10 @@ inline std::string c3d_grade() { return (fs::path(C3D_BINARY_DIR) / "bin" / "c3d
 /// A fresh folder under the temporary directory, removed at the end of the test.
 class TempDir {
  public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("c3d-grader-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + std::to_string(getpid()));
+  TempDir() : TempDir(current_test_name()) {}
+  /// For suite-wide fixtures, where no test is running yet.
+  explicit TempDir(const std::string& name) {
+    path_ = fs::temp_directory_path() / ("c3d-grader-" + name + "-" + std::to_string(getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -50,6 +50,10 @@ class TempDir {
   std::string file(const std::string& name) const { return (path_ / name).string(); }
 
  private:
+  static std::string current_test_name() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return info ? std::string(info->test_suite_name()) + "-" + info->name() : "suite";
+  }
   fs::path path_;
 };
 
