@@ -37,14 +37,15 @@ struct ReplayRenderOptions {
   std::string view = "hmd0";
   double fps = 30, rate = 1;
   std::string size = "1280x720";
-  std::optional<double> from, to, snapshot;
+  std::optional<double> from, to;
+  std::optional<std::string> snapshot;  // seconds, or "end"
   bool frames = false;
   std::string video, contact_sheet;
   bool verify = false;
   std::string ui = "auto";
-  double eye_distance = 0.064, fov = 60, orbit_speed = 0;
+  double eye_distance = 0.064, fov = 60, orbit_speed = 0, surface_opacity = 1;
   int msaa = 4;
-  bool comb = false, no_grid = false, no_labels = false, null_backend = false, quiet = false;
+  bool comb = false, no_devices = false, no_hud = false, no_grid = false, no_labels = false, null_backend = false, quiet = false;
   std::string curvature = "none";
 };
 
@@ -126,6 +127,7 @@ int run(const ReplayRenderOptions& opt) {
   if (!std::isfinite(opt.eye_distance) || opt.eye_distance < 0 || opt.eye_distance > 1)
     return fail("--eye-distance must be 0 to 1 metre", 2);
   if (!(opt.fov > 1 && opt.fov < 179)) return fail("--fov must be 1 to 179 degrees", 2);
+  if (!(opt.surface_opacity > 0 && opt.surface_opacity <= 1)) return fail("--surface-opacity must be above 0 and at most 1", 2);
   const bool want_frames = opt.frames || (opt.video.empty() && opt.contact_sheet.empty() && !opt.snapshot);
 
   std::unique_ptr<journal::JournalReader> reader;
@@ -148,6 +150,8 @@ int run(const ReplayRenderOptions& opt) {
     display.surface_coloring = coloring;
     display.grid = !opt.no_grid;
     display.labels = !opt.no_labels;
+    display.pens = display.pips = display.hmds = !opt.no_devices;
+    display.surface_opacity = static_cast<float>(opt.surface_opacity);
 
     PlayerOptions po;
     po.ui = ui;
@@ -162,8 +166,18 @@ int run(const ReplayRenderOptions& opt) {
     schedule.to = opt.to.value_or(ov.end);
     std::vector<double> times;
     if (opt.snapshot) {
-      if (!std::isfinite(*opt.snapshot)) return fail("--snapshot needs a finite time", 2);
-      times = {*opt.snapshot};
+      double t = ov.end;
+      if (*opt.snapshot != "end") {
+        std::size_t used = 0;
+        try {
+          t = std::stod(*opt.snapshot, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != opt.snapshot->size() || !std::isfinite(t))
+          return fail("--snapshot needs a time in seconds or 'end' (got '" + *opt.snapshot + "')", 2);
+      }
+      times = {t};
     } else {
       try {
         times = schedule.times();
@@ -209,11 +223,12 @@ int run(const ReplayRenderOptions& opt) {
                                            opt.orbit_speed);
         v = View::single(cam);
       }
-      // The status line of the viewer (or the first user) under the picture.
+      if (!opt.no_hud) add_status_overlay(scene, player.user_views(), t, v.width, v.height);
       const Image frame = renderer->render(scene, v);
       if (opt.snapshot) {
         char name[64];
-        std::snprintf(name, sizeof name, "snapshot_%.3f.png", t);
+        if (*opt.snapshot == "end") std::snprintf(name, sizeof name, "snapshot_end.png");
+        else std::snprintf(name, sizeof name, "snapshot_%.3f.png", t);
         write_png(frame, (fs::path(opt.out_dir) / name).string());
       } else {
         if (want_frames) write_png(frame, (fs::path(opt.out_dir) / frame_name(k)).string());
@@ -258,7 +273,7 @@ Runner add_replay_command(CLI::App& app) {
   sub->add_flag("--frames", opt->frames, "write the PNG sequence DIR/frame_NNNNNN.png (default without other outputs)");
   sub->add_option("--video", opt->video, "also write a video (MPEG-4, e.g. FILE.mp4)");
   sub->add_option("--contact-sheet", opt->contact_sheet, "also write thumbnails over time to this PNG");
-  sub->add_option("--snapshot", opt->snapshot, "render only the frame at session time T to DIR/snapshot_T.png");
+  sub->add_option("--snapshot", opt->snapshot, "render only the frame at session time T (seconds, or 'end') to DIR/snapshot_T.png");
   sub->add_flag("--verify", opt->verify, "compare every recorded state hash; exit 1 at the first difference");
   sub->add_option("--ui", opt->ui, "where highlight, selection, preview and PIP come from: auto, layer, events")
       ->capture_default_str();
@@ -272,6 +287,10 @@ Runner add_replay_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-grid", opt->no_grid, "no ground grid and axes");
   sub->add_flag("--no-labels", opt->no_labels, "no point labels");
+  sub->add_flag("--no-devices", opt->no_devices, "no pens, PIPs and HMDs");
+  sub->add_flag("--no-hud", opt->no_hud, "no time stamp and status lines over the picture");
+  sub->add_option("--surface-opacity", opt->surface_opacity, "opacity of surfaces and solids (0..1]")
+      ->capture_default_str();
   sub->add_flag("--null-backend", opt->null_backend, "draw nothing (the null renderer): checks and timing only");
   sub->add_flag("-q,--quiet", opt->quiet, "no progress bar and summary");
   return [opt] { return run(*opt); };

@@ -66,7 +66,7 @@ BBox construction_bounds(const Construction& construction) {
 
 DisplayOptions display_options_for(const BBox& box, DisplayOptions o) {
   if (box.is_empty()) return o;
-  o.size_scale = std::clamp(box.diagonal() / 1.2, 0.15, 50.0);
+  o.size_scale = std::clamp(box.diagonal() / 0.5, 0.15, 50.0);
   double extent = 0;
   for (int i = 0; i < 2; ++i) extent = std::max({extent, std::abs(box.min[i]), std::abs(box.max[i])});
   // A round extent of 1, 2 or 5 times a power of ten, ten cells either side at most.

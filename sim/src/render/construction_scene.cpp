@@ -1,6 +1,7 @@
 #include "c3d/sim/render/construction_scene.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <set>
@@ -40,7 +41,7 @@ std::string geometry_options_key(const DisplayOptions& o) {
   s << o.point_radius << ' ' << o.tube_radius << ' ' << o.arrow_length << ' ' << o.plane_radius << ' '
     << o.line_half_length << ' ' << o.relative_deflection << ' ' << o.min_deflection << ' '
     << o.curvature_comb << ' ' << o.comb_length << ' ' << static_cast<int>(o.surface_coloring) << ' '
-    << o.size_scale;
+    << o.size_scale << ' ' << o.surface_opacity;
   return s.str();
 }
 
@@ -103,7 +104,7 @@ struct ConstructionSceneBuilder::Cache {
       g.push_back({e, c, 0});
     }
     grid = share(std::move(g));
-    const float a = e * 0.5f;
+    const float a = e * 0.3f;
     axis_x = share({{0, 0, 0}, {a, 0, 0}});
     axis_y = share({{0, 0, 0}, {0, a, 0}});
     axis_z = share({{0, 0, 0}, {0, 0, a}});
@@ -131,8 +132,11 @@ RenderMeshPtr posed(const RenderMesh& local, const interaction::Pose& pose) {
   return m;
 }
 
-void emit_geometry(Scene& scene, const ObjectGeometry& g, const Color& color, const DisplayOptions&) {
+void emit_geometry(Scene& scene, const ObjectGeometry& g, const Color& object_color, const DisplayOptions&) {
   const bool transparent = g.opacity < 1.0f;
+  const float w = g.lighter ? 0.35f : 0.0f;  // towards white
+  const Color color{object_color.r + w * (1 - object_color.r), object_color.g + w * (1 - object_color.g),
+                    object_color.b + w * (1 - object_color.b), object_color.a};
   for (const auto& b : g.bodies)
     scene.meshes.push_back({.mesh = b.mesh,
                             .color = (b.color ? *b.color : color).with_alpha(g.opacity),
@@ -206,9 +210,9 @@ Scene ConstructionSceneBuilder::build(const Construction& construction, const Di
     c.build_grid(o);
     scene.lines.push_back({.segments = c.grid, .color = {0.5f, 0.55f, 0.6f, 0.35f}, .width = 1.0f,
                            .pass = Pass::Transparent});
-    scene.lines.push_back({.segments = c.axis_x, .color = {0.9f, 0.2f, 0.2f, 1}, .width = 2.5f});
-    scene.lines.push_back({.segments = c.axis_y, .color = {0.2f, 0.8f, 0.2f, 1}, .width = 2.5f});
-    scene.lines.push_back({.segments = c.axis_z, .color = {0.25f, 0.45f, 1.0f, 1}, .width = 2.5f});
+    scene.lines.push_back({.segments = c.axis_x, .color = {0.9f, 0.2f, 0.2f, 1}, .width = 1.5f});
+    scene.lines.push_back({.segments = c.axis_y, .color = {0.2f, 0.8f, 0.2f, 1}, .width = 1.5f});
+    scene.lines.push_back({.segments = c.axis_z, .color = {0.25f, 0.45f, 1.0f, 1}, .width = 1.5f});
   }
 
   std::set<std::string, std::less<>> highlight(display.highlight.begin(), display.highlight.end());
@@ -298,6 +302,29 @@ Scene ConstructionSceneBuilder::build(const Construction& construction, const Di
     else ++it;
   }
   return scene;
+}
+
+}  // namespace c3d::sim::render
+
+namespace c3d::sim::render {
+
+void add_status_overlay(Scene& scene, const std::vector<interaction::UserView>& users, double time,
+                        int width, int height) {
+  char stamp[48];
+  std::snprintf(stamp, sizeof stamp, "t = %.2f s", time);
+  const float size = std::clamp(static_cast<float>(height) / 40.0f, 10.0f, 28.0f);
+  scene.overlay_texts.push_back({.x = 0.6f * size, .y = 1.4f * size, .text = stamp, .pixel_size = size, .outline = true});
+  float y = static_cast<float>(height) - 0.6f * size;
+  for (auto it = users.rbegin(); it != users.rend(); ++it) {
+    if (it->status.empty()) continue;
+    Color c = it->status_error ? Color{1.0f, 0.35f, 0.3f, 1} : Color{0.95f, 0.95f, 0.95f, 1};
+    scene.overlay_rects.push_back({0, y - 1.25f * size, static_cast<float>(width), y + 0.45f * size,
+                                   {0, 0, 0, 0.45f}});
+    Color tag = user_color_of(it->user);
+    scene.overlay_rects.push_back({0, y - 1.25f * size, 0.4f * size, y + 0.45f * size, tag});
+    scene.overlay_texts.push_back({.x = 0.9f * size, .y = y, .text = it->status, .color = c, .pixel_size = size});
+    y -= 1.7f * size;
+  }
 }
 
 }  // namespace c3d::sim::render

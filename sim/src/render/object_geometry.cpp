@@ -173,7 +173,7 @@ std::optional<ObjectGeometry> build(const Value& value, const std::string& op, c
   if (const auto* p = std::get_if<PointValue>(&value)) {
     ObjectGeometry g;
     g.tubes = true;
-    g.bodies.push_back({share(sphere_mesh(p->point, pr, 20, 10)), std::nullopt});
+    g.bodies.push_back({share(sphere_mesh(p->point, pr, 16, 8)), std::nullopt});
     g.overlay_mesh = share(sphere_mesh(p->point, pr * 1.7, 10, 6));
     g.label_anchor = p->point;
     return g;
@@ -267,6 +267,8 @@ std::optional<ObjectGeometry> build(const Value& value, const std::string& op, c
     g.overlay_lines = share(std::move(seg));
     const ParameterBounds b = s.bounds();
     g.label_anchor = s.point(0.5 * (b.u0 + b.u1), 0.5 * (b.v0 + b.v1));
+    g.opacity = o.surface_opacity;
+    g.lighter = true;
     return g;
   }
   if (const auto* so = std::get_if<SolidValue>(&value)) {
@@ -277,6 +279,8 @@ std::optional<ObjectGeometry> build(const Value& value, const std::string& op, c
     g.bodies.push_back({share(std::move(body)), std::nullopt});
     const BBox b = so->solid->bbox();
     g.label_anchor = Vec3(0.5 * (b.min + b.max).x(), 0.5 * (b.min + b.max).y(), b.max.z());
+    g.opacity = o.surface_opacity;
+    g.lighter = true;
     return g;
   }
   return std::nullopt;  // scalars

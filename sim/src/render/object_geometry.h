@@ -26,6 +26,7 @@ struct ObjectGeometry {
   std::vector<BodyMesh> bodies;
   bool tubes = false;        // bodies are tubes and spheres: previews dash them
   float opacity = 1.0f;      // < 1: drawn in the transparent pass (planes, osculating spheres)
+  bool lighter = false;      // surfaces and solids: a lighter shade, so curves on them stand out
   Segments outline;          // drawn in the object's colour (a plane's rim)
   RenderMeshPtr overlay_mesh;  // wireframe of the highlight / selection
   Segments overlay_lines;      // or lines (iso-parameter curves, rims, axes)

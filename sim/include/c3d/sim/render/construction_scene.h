@@ -39,6 +39,7 @@ struct DisplayOptions {
   double plane_radius = 0.5;      // metres, plane discs (as picked)
   double line_half_length = 1.0;  // metres either side of an unbounded line's point
   float plane_opacity = 0.35f;
+  float surface_opacity = 1.0f;   // surfaces and solids (< 1: see curves on them)
   /// Chordal deflection of the mesher relative to the object's box diagonal,
   /// never below min_deflection metres.
   double relative_deflection = 0.002;
@@ -108,9 +109,15 @@ class ConstructionSceneBuilder {
 BBox construction_bounds(const Construction& construction);
 
 /// Options whose sizes (points, tubes, arrows, combs) and grid suit a scene of
-/// this box: size_scale grows with the box's diagonal (1 for about 1.2 m), the
+/// this box: size_scale grows with the box's diagonal (1 for 0.5 m), the
 /// grid covers the box. The same box gives the same options.
 DisplayOptions display_options_for(const BBox& box, DisplayOptions base = {});
+
+/// The heads-up lines over a frame: the session time at the top left, and
+/// each user's status line (in the user's colour, errors in red) at the
+/// bottom, for a width x height image.
+void add_status_overlay(Scene& scene, const std::vector<interaction::UserView>& users, double time,
+                        int width, int height);
 
 /// A camera that shows the whole construction from the front-left above
 /// (looking along +y and down, as the desktop user standing at -y sees it),
