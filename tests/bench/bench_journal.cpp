@@ -210,11 +210,12 @@ BENCHMARK(BM_JournalEnqueueLatencyFloor)->Arg(120)->Arg(1200)->Iterations(1)->Un
 /// Bytes per sample on disk for a 10-minute session of 3 users at 120 Hz
 /// (648,000 samples, a command every 0.25 s), closed. range(0): 1 float
 /// poses, 0 doubles; range(1): samples per commit (22 = the 20 ms batches of
-/// live recording at 1,080 samples/s; 4096 = an import).
+/// live recording at 1,080 samples/s; 4096 = an import); range(2): 1 noise in
+/// the rotations too.
 void BM_JournalBytesPerSample(benchmark::State& state) {
   const bool floats = state.range(0) != 0;
   const auto batch = static_cast<std::size_t>(state.range(1));
-  const std::vector<Sample> rows = make_samples(648000, floats);
+  const std::vector<Sample> rows = make_samples(648000, floats, 3, state.range(2) != 0);
   for (auto _ : state) {
     const std::string path = temp_path("size.sqlite");
     {
@@ -244,10 +245,12 @@ void BM_JournalBytesPerSample(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_JournalBytesPerSample)
-    ->Args({1, 22})
-    ->Args({1, 4096})
-    ->Args({0, 22})
-    ->Args({0, 4096})
+    ->Args({1, 22, 0})
+    ->Args({1, 4096, 0})
+    ->Args({0, 22, 0})
+    ->Args({0, 4096, 0})
+    ->Args({1, 22, 1})
+    ->Args({0, 22, 1})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -20,8 +20,11 @@ namespace c3d::bench {
 /// Samples of `users` users' hmd, pen and pip at 120 Hz, t = ns / 1e9 with
 /// jitter; poses on a hand's smooth path with tracker noise (10 um) in the
 /// positions, rounded to floats as float trackers deliver them, or full
-/// doubles.
-inline std::vector<journal::Sample> make_samples(std::size_t n, bool float_values, int users = 3) {
+/// doubles; `noisy_rotations` puts noise of the same size (1e-5) into the
+/// quaternions too, as a real tracker's rotations have (none of them then has
+/// a smooth low-order part that prediction could remove).
+inline std::vector<journal::Sample> make_samples(std::size_t n, bool float_values, int users = 3,
+                                                 bool noisy_rotations = false) {
   std::vector<journal::Sample> out;
   out.reserve(n);
   const char* names[] = {"hmd", "pen", "pip"};
@@ -40,7 +43,9 @@ inline std::vector<journal::Sample> make_samples(std::size_t n, bool float_value
         s.pos = Vec3(r(0.5 * u + 0.3 * std::sin(a) + noise), r(1.2 + 0.2 * std::cos(1.3 * a)),
                      r(0.1 * d + 0.05 * std::sin(2.1 * a) - noise));
         const double th = 0.4 * a, c = std::cos(th / 2), sn = std::sin(th / 2);
-        s.rot = {r(c), r(0.36 * sn), r(0.48 * sn), r(0.8 * sn)};
+        const double rn = noisy_rotations ? noise : 0.0;
+        const double rm = noisy_rotations ? 1e-5 * std::cos(1.3e4 * s.t + d) : 0.0;
+        s.rot = {r(c + rn), r(0.36 * sn - rm), r(0.48 * sn + rm), r(0.8 * sn - rn)};
         s.buttons = d == 1 && tick % 60 < 20 ? 1 : 0;
         out.push_back(std::move(s));
       }

@@ -72,6 +72,39 @@ TEST(JournalCli, KeyedJournals) {
   EXPECT_NE(wrong.err.find("header"), std::string::npos) << wrong.err;
 }
 
+TEST(JournalCli, ImportMakesCheckpointsThatReplaySeeksThrough) {
+  c3d::test::TempDir dir;
+  // 130 commands typed by hand: no checkpoints, no hashes.
+  std::string text = "{\"format\":\"c3d-session\",\"version\":1}\n";
+  for (int i = 1; i <= 130; ++i) {
+    std::string line = "{\"t\":" + std::to_string(i) + ",\"command\":";
+    line += i <= 3 ? "{\"op\":\"point\",\"id\":\"P" + std::to_string(i) + "\",\"at\":[" + std::to_string(i) + ",0,0]}"
+                   : "{\"op\":\"move\",\"id\":\"P" + std::to_string(i % 3 + 1) + "\",\"to\":[" +
+                         std::to_string(i) + ",1,0]}";
+    text += line + "}\n";
+  }
+  const std::string jsonl = dir.write("typed.jsonl", text);
+  const std::string j = (dir.path() / "typed.sqlite").string();
+  const auto imp = run_c3d("journal import " + shell_quote(jsonl) + " " + shell_quote(j), dir);
+  ASSERT_EQ(imp.exit_code, 0) << imp.err;
+  EXPECT_NE(imp.err.find("130 records, 2 checkpoints (2 made)"), std::string::npos) << imp.err;
+  EXPECT_EQ(journal::SqliteJournalReader(j).checkpoint_seqs(), (std::vector<int64_t>{64, 128}));
+  EXPECT_EQ(run_c3d("journal verify " + shell_quote(j), dir).exit_code, 0);
+  // Seeking through them gives what a full replay of the typed file gives.
+  for (const char* until : {"--until-seq 100", "--until 129.5", ""}) {
+    const auto seek = run_c3d("replay " + shell_quote(j) + " --hash " + until, dir);
+    const auto full = run_c3d("replay " + shell_quote(jsonl) + " --hash " + until, dir);
+    ASSERT_EQ(seek.exit_code, 0) << seek.err;
+    EXPECT_EQ(seek.err, "");
+    EXPECT_EQ(seek.out, full.out) << until;
+  }
+  const std::string none = (dir.path() / "none.sqlite").string();
+  const auto imp0 = run_c3d("journal import " + shell_quote(jsonl) + " " + shell_quote(none) +
+                                " --checkpoint-every 0", dir);
+  ASSERT_EQ(imp0.exit_code, 0) << imp0.err;
+  EXPECT_TRUE(journal::SqliteJournalReader(none).checkpoint_seqs().empty());
+}
+
 TEST(JournalCli, BadFilesGiveALineAndExitOne) {
   c3d::test::TempDir dir;
   const std::string bad = dir.write("bad.jsonl", "{\"format\":\"c3d-session\",\"version\":1}\n{\"t\":1,\"sample\":{}}\n");

@@ -92,6 +92,17 @@ TEST(JournalMigration, TheVersion1FixtureIsMigratedAtOpenWithoutChangingTheFile)
   EXPECT_EQ(schema_version_of(kFixture), 1);
 }
 
+TEST(JournalMigration, TheVersion2FixtureReadsAsTheVersion1OneDoes) {
+  const std::string v2 = std::string(C3D_SOURCE_DIR) + "/recordings/fixtures/session_v2.sqlite";
+  ASSERT_EQ(schema_version_of(v2), 2);
+  SqliteJournalReader a(kFixture), b(v2);
+  EXPECT_EQ(export_text(b), read_file(std::string(C3D_SOURCE_DIR) + "/recordings/fixtures/session_v1.jsonl"));
+  EXPECT_EQ(a.header_digest(), b.header_digest());
+  EXPECT_EQ(a.chain_marks().back().digest, b.chain_marks().back().digest);
+  const VerifyReport v = verify_journal(b);
+  EXPECT_TRUE(v.intact && v.closed) << v.message;
+}
+
 TEST(JournalMigration, ImportOfTheVersion1FixtureWritesVersion2WithTheSameChainAndExport) {
   TempDir dir;
   {

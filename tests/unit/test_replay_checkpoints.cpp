@@ -174,6 +174,30 @@ TEST_F(CheckpointTest, CaptureOfARestoredConstructionIsTheSameBytes) {
   EXPECT_EQ(ConstructionSnapshot::capture(c), cp.state);
 }
 
+TEST_F(CheckpointTest, CaptureRefusesGeometryNotRebuiltEvenAfterTheHandleIsGone) {
+  // The mark of a pending rebuild is on the evaluation itself (not a reason
+  // text, not the handle): a capture sees it whoever holds the construction.
+  int tested = 0;
+  for (const auto& cp : journal.checkpoints) {
+    Construction c;
+    std::size_t pending = 0;
+    {
+      auto snapshot = ConstructionSnapshot::restore(c, cp.state);
+      pending = snapshot.pending();
+    }
+    if (pending == 0) continue;
+    ++tested;
+    EXPECT_THROW(ConstructionSnapshot::capture(c), SnapshotError) << "seq " << cp.seq;
+  }
+  EXPECT_GT(tested, 0);
+  // Once rebuilt, nothing is pending: a restored construction captures to
+  // the same bytes.
+  Construction c;
+  auto snapshot = ConstructionSnapshot::restore(c, journal.checkpoints.back().state);
+  snapshot.materialize_all();
+  EXPECT_EQ(ConstructionSnapshot::capture(c), journal.checkpoints.back().state);
+}
+
 TEST_F(CheckpointTest, SeekStartsFromTheLatestCheckpointBeforeTheStop) {
   for (int64_t n : {int64_t{5}, int64_t{9}, int64_t{40}, int64_t{47}, rec.seq()}) {
     Construction c;

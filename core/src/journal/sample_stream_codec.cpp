@@ -184,21 +184,18 @@ struct StreamState {
     return prev_timed ? prev_ns : 0;
   }
 
-  /// The linear and quadratic predictions of value k of the next sample of
-  /// `t` (at ns, if timed). Fixed-point (2^-32) ratios of the time steps;
-  /// equal spacing when a time is not in nanoseconds; the last value when the
-  /// steps are degenerate. All in 128-bit integers: exact, the same everywhere.
-  void predict(const Track& t, int k, bool timed, int64_t ns, bool is32, uint64_t& lin,
-               uint64_t& quad) const {
-    const uint64_t zero = is32 ? 0x80000000u : uint64_t{1} << 63;
-    if (t.hist == 0) {
-      const bool ok = (last_valid >> k & 1) && ((last_mask >> k & 1) != 0) == is32;
-      lin = quad = ok ? last_o[k] : zero;
-      return;
-    }
-    const i128 o0 = t.o[0][k];
-    lin = quad = t.o[0][k];
-    if (t.hist == 1) return;
+  /// The time steps of the next sample of `t` (at ns, if timed) as
+  /// fixed-point (2^-32) ratios, the same for its seven values: h/a (linear),
+  /// a/b and h(h+a)/(a(a+b)) (quadratic), with h the step to it, a and b the
+  /// two steps before. Equal steps when a time is not in nanoseconds; not
+  /// usable (the last value is the prediction) when the steps are degenerate.
+  struct Steps {
+    bool linear = false, quadratic = false;
+    i128 r1 = 0, r0 = 0, q = 0;
+  };
+  static Steps steps_of(const Track& t, bool timed, int64_t ns) {
+    Steps s;
+    if (t.hist < 2) return s;
     constexpr int64_t kMaxStep = int64_t{1} << 31;
     constexpr i128 kMaxRatio = i128{1} << 40;
     int64_t h = 1, a = 1, b = 1;
@@ -207,20 +204,37 @@ struct StreamState {
       h = ns - t.ns[0];
       a = t.ns[0] - t.ns[1];
       b = t.hist >= 3 ? t.ns[1] - t.ns[2] : 1;
-      if (a <= 0 || h < 0 || h > kMaxStep || a > kMaxStep) return;
+      if (a <= 0 || h < 0 || h > kMaxStep || a > kMaxStep) return s;
     }
-    const i128 r1 = (i128{h} << 32) / a;
-    if (r1 > kMaxRatio) return;
+    s.r1 = (i128{h} << 32) / a;
+    if (s.r1 > kMaxRatio) return s;
+    s.linear = true;
+    if (t.hist < 3 || b <= 0 || b > kMaxStep) return s;
+    s.r0 = (i128{a} << 32) / b;
+    s.q = ((i128{h} * (h + a)) << 32) / (i128{a} * (a + b));
+    s.quadratic = s.r0 <= kMaxRatio && s.q <= kMaxRatio;
+    return s;
+  }
+
+  /// The linear and quadratic predictions of value k of the next sample of
+  /// `t`, in 128-bit integers: exact, the same everywhere.
+  void predict(const Track& t, const Steps& st, int k, bool is32, uint64_t& lin, uint64_t& quad) const {
+    const uint64_t zero = is32 ? 0x80000000u : uint64_t{1} << 63;
+    if (t.hist == 0) {
+      const bool ok = (last_valid >> k & 1) && ((last_mask >> k & 1) != 0) == is32;
+      lin = quad = ok ? last_o[k] : zero;
+      return;
+    }
+    lin = quad = t.o[0][k];
+    if (!st.linear) return;
+    const i128 o0 = t.o[0][k];
     const i128 d1 = o0 - i128{t.o[1][k]};
     const i128 top = is32 ? i128{0xFFFFFFFFu} : i128{~uint64_t{0}};
     auto clamp = [&](i128 v) { return static_cast<uint64_t>(std::clamp<i128>(v, 0, top)); };
-    lin = quad = clamp(o0 + ((d1 * r1) >> 32));
-    if (t.hist < 3 || b <= 0 || b > kMaxStep) return;
-    const i128 r0 = (i128{a} << 32) / b;
-    const i128 q = ((i128{h} * (h + a)) << 32) / (i128{a} * (a + b));
-    if (r0 > kMaxRatio || q > kMaxRatio) return;
+    lin = quad = clamp(o0 + ((d1 * st.r1) >> 32));
+    if (!st.quadratic) return;
     const i128 d0 = i128{t.o[1][k]} - i128{t.o[2][k]};
-    quad = clamp(o0 + ((d1 * r1 + (d1 - ((d0 * r0) >> 32)) * q) >> 32));
+    quad = clamp(o0 + ((d1 * st.r1 + (d1 - ((d0 * st.r0) >> 32)) * st.q) >> 32));
   }
 
   /// After a sample of `t` with these ordered values: the history, the
@@ -365,9 +379,10 @@ void SampleStreamEncoder::add(uint64_t idx, int64_t device, const Sample& s, con
   if (mask != expected_mask) w.put(mask, 7);
   if (t.seen && mask != t.mask) t.hist = 0;  // other kinds: no history to predict from
   uint64_t lin[7], quad[7];
+  const StreamState::Steps steps = StreamState::steps_of(t, timed, ns);
   for (int k = 0; k < 7; ++k) {
     const bool is32 = mask >> k & 1;
-    st.predict(t, k, timed, ns, is32, lin[k], quad[k]);
+    st.predict(t, steps, k, is32, lin[k], quad[k]);
     const uint64_t pred = t.hist >= 3 && t.quad[k] ? quad[k] : lin[k];
     put_residual(w, zigzag_w(o[k] - pred, is32), t.len[k]);
   }
@@ -452,9 +467,10 @@ void SampleStreamDecoder::decode(std::string_view data, int64_t first_idx, int64
     }
     if (t.seen && mask != t.mask) t.hist = 0;
     uint64_t o[7], lin[7], quad[7];
+    const StreamState::Steps steps = StreamState::steps_of(t, timed, ns);
     for (int k = 0; k < 7; ++k) {
       const bool is32 = mask >> k & 1;
-      st.predict(t, k, timed, ns, is32, lin[k], quad[k]);
+      st.predict(t, steps, k, is32, lin[k], quad[k]);
       const uint64_t pred = t.hist >= 3 && t.quad[k] ? quad[k] : lin[k];
       const uint64_t z = get_residual(r, t.len[k], is32 ? 32 : 64);
       o[k] = pred + unzigzag_w(z, is32);

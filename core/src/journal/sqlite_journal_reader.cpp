@@ -221,11 +221,12 @@ void SqliteJournalReader::for_each_stored(std::size_t first, const StoredRecordF
     if (idx != static_cast<int64_t>(expected))
       corrupt("record " + std::to_string(expected) + " is missing (the next stored record is " +
               std::to_string(idx) + ")");
-    const std::string where = "record " + std::to_string(idx);
+    // Named only in errors (not built for every record).
+    auto where = [idx] { return "record " + std::to_string(idx); };
     if (idx == si) {
       const auto& cs = samples[next_sample++];
       auto dev = m.devices.find(cs.device);
-      if (dev == m.devices.end()) corrupt(where + " names an unknown device");
+      if (dev == m.devices.end()) corrupt(where() + " names an unknown device");
       if (!std::holds_alternative<Sample>(record)) record = Sample{};
       auto& s = std::get<Sample>(record);
       s.t = cs.t;
@@ -240,9 +241,9 @@ void SqliteJournalReader::for_each_stored(std::size_t first, const StoredRecordF
       c.seq = commands.int64(1, "a command's seq");
       c.t = commands.real(2, "a command's time");
       c.user = commands.int64(3, "a command's user");
-      c.command = parse_json(commands.text(4, "a command"), where);
+      c.command = parse_json(commands.text(4, "a command"), where());
       if (!commands.is_null(5)) c.hash = std::string(commands.text(5, "a command's hash"));
-      stored.bytes = digest_of(commands.blob(6, "a command's digest"), where + "'s digest");
+      stored.bytes = digest_of(commands.blob(6, "a command's digest"), where() + "'s digest");
       stored.length = stored.bytes.size();
       record = std::move(c);
       command_row = commands.step();
@@ -250,16 +251,16 @@ void SqliteJournalReader::for_each_stored(std::size_t first, const StoredRecordF
       EventRecord e;
       e.t = events.real(1, "an event's time");
       e.key = std::string(events.text(2, "an event's key"));
-      e.data = parse_json(events.text(3, "an event"), where);
-      stored.bytes = digest_of(events.blob(4, "an event's digest"), where + "'s digest");
+      e.data = parse_json(events.text(3, "an event"), where());
+      stored.bytes = digest_of(events.blob(4, "an event's digest"), where() + "'s digest");
       stored.length = stored.bytes.size();
       record = std::move(e);
       event_row = events.step();
     }
     try {
-      validate_record(record, where);
+      validate_record(record);
     } catch (const JournalError& e) {
-      corrupt(e.what());
+      corrupt(where() + ": " + e.what());
     }
     if (!fn(expected, record, stored)) return;
     ++expected;
