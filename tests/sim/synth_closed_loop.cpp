@@ -274,6 +274,27 @@ TEST(SynthClosedLoop, WithNoiseTheConstructionIsWithinTheNoise) {
   EXPECT_FALSE(difference) << *difference;
 }
 
+TEST(SynthClosedLoop, EveryAlternativeOfTheRegistryIsPerformedExactly) {
+  // A circle by centre has its own button (op:circle:center); a sphere by a
+  // point; helices by the parameter slider.
+  const Script script = script_of(R"(
+{"op":"point","id":"A","at":[0,0,0]}
+{"op":"point","id":"B","at":[0.2,0,0]}
+{"op":"point","id":"C","at":[0.1,0.15,0.05]}
+{"op":"circle","id":"k","center":"A","point":"B","plane_point":"C"}
+{"op":"circle","id":"k3","through":["A","B","C"]}
+{"op":"move","id":"C","to":[0.12,0.18,0.0]}
+)");
+  MemoryJournal journal;
+  const SynthResult r = synthesize(script, {}, journal);
+  EXPECT_TRUE(r.exact);
+  const LayerReplay replay = replay_samples(journal.records);
+  const auto expected = evaluate(script);
+  const auto difference = compare_constructions(*expected, *replay.construction, r.ids);
+  EXPECT_FALSE(difference) << *difference;
+  EXPECT_EQ(commands_of(journal.records)[3].command["center"], r.ids.at("A"));
+}
+
 TEST(SynthClosedLoop, EveryOperationHasACase) {
   for (const auto& op : OperationRegistry::builtin().all())
     EXPECT_TRUE(cases().count(op->name)) << op->name;

@@ -79,7 +79,7 @@ TEST(InteractionPip, EveryOperationHasAButtonInOneMenu) {
   std::set<std::string> on_bar;
   for (Menu m : layout.bar())
     for (const OpButton& b : layout.buttons(m))
-      if (!b.choice) {
+      if (!b.choice && !b.alternative) {
         EXPECT_TRUE(on_bar.insert(b.op->name).second) << b.op->name;
       }
   for (const auto& op : OperationRegistry::builtin().all()) {
@@ -89,7 +89,9 @@ TEST(InteractionPip, EveryOperationHasAButtonInOneMenu) {
     }
     EXPECT_TRUE(on_bar.count(op->name)) << op->name << " has no button";
     EXPECT_EQ(std::count_if(layout.buttons(op->menu).begin(), layout.buttons(op->menu).end(),
-                            [&](const OpButton& b) { return b.op == op.get() && !b.choice; }),
+                            [&](const OpButton& b) {
+                              return b.op == op.get() && !b.choice && !b.alternative;
+                            }),
               1);
   }
   // Every menu's buttons fit the work area without overlapping anything.
@@ -219,6 +221,37 @@ TEST(InteractionPip, OrderWithinAKindIsTheFieldOrder) {
   for (const char* id : {"D", "B"}) rig.select(id);
   rig.press("op:line");
   EXPECT_EQ(rig.log.commands.back().command["through"], J::array({"D", "B"}));
+}
+
+// Regression (found by the synthesis closed loop): three selected points
+// always filled `through`, so a circle by centre could not be built at all.
+TEST(InteractionPip, CircleCenterButtonBuildsTheCircleByCentre) {
+  Construction c;
+  curve_scene(c);
+  InteractionLayer layer(c);
+  Rig rig(layer);
+  rig.start();
+  for (const char* id : {"A", "B", "C"}) rig.select(id);
+  rig.open_menu_of("op:circle:center");
+  rig.hover("op:circle:center");
+  EXPECT_NE(layer.view(0).help.find(
+                "Select: center (a point), point (a point), plane_point (a point)."),
+            std::string::npos)
+      << layer.view(0).help;
+  rig.press("op:circle:center");
+  ASSERT_EQ(rig.log.commands.size(), 1u) << layer.view(0).status;
+  EXPECT_EQ(rig.log.commands.back().command,
+            (J{{"op", "circle"}, {"center", "A"}, {"point", "B"}, {"plane_point", "C"}, {"user", 0}}));
+  // Two points are not enough for it, and the message names only its inputs.
+  for (const char* id : {"A", "B"}) rig.select(id);
+  rig.press("op:circle:center");
+  EXPECT_EQ(rig.log.commands.size(), 1u);
+  EXPECT_TRUE(layer.view(0).status_error);
+  EXPECT_EQ(layer.view(0).status.find("through"), std::string::npos) << layer.view(0).status;
+  // The plain button still takes three points as `through`.
+  rig.select("C");
+  rig.press("op:circle");
+  EXPECT_TRUE(rig.log.commands.back().command.contains("through"));
 }
 
 TEST(InteractionPip, TooFewWrongOrTooManyInputsGiveAMessageAndNoCommand) {
@@ -547,8 +580,10 @@ TEST(InteractionPip, DocsListEveryButton) {
   for (c3d::Menu m : layout.bar()) {
     EXPECT_NE(doc.find("### " + std::string(c3d::menu_name(m))), std::string::npos);
     for (const auto& b : layout.buttons(m)) {
-      const std::string row = "| " + b.op->name + (b.choice ? " " + *b.choice : "") + " | " +
-                              c3d::interaction::describe_inputs(*b.op, b.choice) + " |";
+      const auto suffix = b.choice ? b.choice : b.alternative;
+      const std::string row = "| " + b.op->name + (suffix ? " " + *suffix : "") + " | " +
+                              c3d::interaction::describe_inputs(*b.op, b.choice, b.alternative) +
+                              " |";
       EXPECT_NE(doc.find(row), std::string::npos) << row;
     }
   }

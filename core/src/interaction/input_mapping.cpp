@@ -22,8 +22,10 @@ int group_of(const OperationSpec& op, const std::string& field) {
 }
 
 /// Every choice of one alternative per group, in registry order (the first
-/// group varies slowest).
-std::vector<std::vector<int>> combinations(const OperationSpec& op) {
+/// group varies slowest); with `alternative`, only those choosing the
+/// alternative that holds that field.
+std::vector<std::vector<int>> combinations(const OperationSpec& op,
+                                           const std::optional<std::string>& alternative = {}) {
   std::vector<std::vector<int>> out{{}};
   for (const auto& group : op.one_of) {
     std::vector<std::vector<int>> next;
@@ -35,7 +37,32 @@ std::vector<std::vector<int>> combinations(const OperationSpec& op) {
       }
     out = std::move(next);
   }
+  if (alternative) {
+    std::vector<std::vector<int>> kept;
+    for (auto& combo : out) {
+      bool holds = false;
+      for (std::size_t g = 0; g < op.one_of.size(); ++g) {
+        const auto& alt = op.one_of[g][combo[g]];
+        holds |= std::find(alt.begin(), alt.end(), *alternative) != alt.end();
+      }
+      if (holds) kept.push_back(std::move(combo));
+    }
+    out = std::move(kept);
+  }
   return out;
+}
+
+bool references_only(const OperationSpec& op, const std::vector<std::string>& alt) {
+  for (const auto& name : alt) {
+    const FieldSpec* f = op.field(name);
+    if (!f) return false;
+    switch (f->type) {
+      case FieldType::Ref: case FieldType::RefList: case FieldType::RefGrid:
+      case FieldType::RefOrName: break;
+      default: return false;
+    }
+  }
+  return !alt.empty();
 }
 
 /// The fields a combination uses: required fields outside the groups, the
@@ -245,12 +272,23 @@ std::string describe_field(const FieldSpec& f, const std::optional<std::string>&
 
 }  // namespace
 
-std::string describe_inputs(const OperationSpec& op, const std::optional<std::string>& choice) {
+std::vector<std::string> alternative_buttons(const OperationSpec& op) {
+  std::vector<std::string> out;
+  for (const auto& group : op.one_of) {
+    if (group.size() < 2 || !references_only(op, group[0])) continue;
+    for (std::size_t a = 1; a < group.size(); ++a)
+      if (references_only(op, group[a])) out.push_back(group[a][0]);
+  }
+  return out;
+}
+
+std::string describe_inputs(const OperationSpec& op, const std::optional<std::string>& choice,
+                            const std::optional<std::string>& alternative) {
   MappingInput sliders;  // every slider "has a value": its fields are mentioned
   for (const SliderSpec& s : slider_specs()) sliders.values[s.field] = 0;
   std::string out;
   std::vector<std::string> seen;
-  for (const auto& combo : combinations(op)) {
+  for (const auto& combo : combinations(op, alternative)) {
     const auto fields = active_fields(op, combo, &sliders);
     // Alternatives the PIP cannot give (a radius typed as a number) are left out.
     const bool possible = std::all_of(fields.begin(), fields.end(), [&](const FieldSpec* f) {
@@ -293,7 +331,7 @@ std::string describe_selection(const std::vector<SelectedObject>& selection) {
 
 MappingResult map_selection(const OperationSpec& op, const MappingInput& in) {
   bool grid_hint = false;
-  for (const auto& combo : combinations(op)) {
+  for (const auto& combo : combinations(op, in.alternative)) {
     Search s{in, active_fields(op, combo, &in), std::vector<bool>(in.selection.size(), false), {}};
     s.values.resize(s.fields.size());
     const bool ok = s.fill(0);
@@ -305,7 +343,7 @@ MappingResult map_selection(const OperationSpec& op, const MappingInput& in) {
     for (std::size_t k = 0; k < s.fields.size(); ++k) cmd[s.fields[k]->name] = s.values[k];
     return {std::move(cmd), {}};
   }
-  std::string msg = op.name + " needs " + describe_inputs(op, in.choice);
+  std::string msg = op.name + " needs " + describe_inputs(op, in.choice, in.alternative);
   msg += in.selection.empty() ? "; nothing is selected" : "; selected: " + describe_selection(in.selection);
   if (grid_hint) msg += " (for a grid, end each row with the Row button, or select n × n points)";
   return {std::nullopt, msg};

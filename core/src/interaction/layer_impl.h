@@ -129,7 +129,8 @@ struct InteractionLayer::Impl {
   void update_preview(LayerOutput& out, double t, UserState& u, const Widget* w);
   void clear_preview(LayerOutput& out, double t, UserState& u);
   void emit_menu(LayerOutput& out, double t, UserState& u);
-  MappingInput mapping_input(const UserState& u, const std::optional<std::string>& choice) const;
+  MappingInput mapping_input(const UserState& u, const std::optional<std::string>& choice,
+                             const std::optional<std::string>& alternative = {}) const;
 };
 
 }  // namespace c3d::interaction

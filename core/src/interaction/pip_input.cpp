@@ -34,13 +34,15 @@ const Widget* InteractionLayer::Impl::widget_at(UserState& u, const Vec3& panel)
   return nullptr;
 }
 
-MappingInput InteractionLayer::Impl::mapping_input(const UserState& u,
-                                                   const std::optional<std::string>& choice) const {
+MappingInput InteractionLayer::Impl::mapping_input(
+    const UserState& u, const std::optional<std::string>& choice,
+    const std::optional<std::string>& alternative) const {
   MappingInput in;
   in.selection = selected_objects(u);
   in.row_ends = u.row_ends;
   for (const auto& [k, v] : u.slider_values) in.values[k] = v;
   in.choice = choice;
+  in.alternative = alternative;
   return in;
 }
 
@@ -96,7 +98,7 @@ void InteractionLayer::Impl::update_preview(LayerOutput& out, double t, UserStat
   u.preview_key = key;
   u.preview_shown = true;
   ordered_json data = {{"user", u.user}, {"widget", w->name}, {"op", w->op->name}};
-  const MappingResult m = map_selection(*w->op, mapping_input(u, w->choice));
+  const MappingResult m = map_selection(*w->op, mapping_input(u, w->choice, w->alternative));
   if (!m.command) {
     data["error"] = m.error;
     emit(out, t, "preview", std::move(data));
@@ -158,7 +160,7 @@ void InteractionLayer::Impl::pip_press(LayerOutput& out, double t, UserState& u,
 }
 
 void InteractionLayer::Impl::press_op(LayerOutput& out, double t, UserState& u, const Widget& w) {
-  const MappingResult m = map_selection(*w.op, mapping_input(u, w.choice));
+  const MappingResult m = map_selection(*w.op, mapping_input(u, w.choice, w.alternative));
   if (!m.command) {
     set_status(out, t, u, m.error, true);
     return;

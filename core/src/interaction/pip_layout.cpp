@@ -90,6 +90,8 @@ PipLayout::PipLayout(const OperationRegistry& registry) : registry_(registry), b
       if (f.type == FieldType::RefOrName && f.required)
         for (const std::string& c : f.choices)
           list.push_back({op.get(), c, "op:" + op->name + ":" + c});
+    for (const std::string& a : alternative_buttons(*op))
+      list.push_back({op.get(), std::nullopt, "op:" + op->name + ":" + a, a});
   }
   for (Menu m : kSeedBar) bar_.push_back(m);
   for (Menu m : kAllMenus)
@@ -175,7 +177,8 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
               button_top - r * bh}};
     w.op = list[i].op;
     w.choice = list[i].choice;
-    w.label = label_of(list[i].op->name, list[i].choice);
+    w.alternative = list[i].alternative;
+    w.label = label_of(list[i].op->name, list[i].choice ? list[i].choice : list[i].alternative);
     out.push_back(std::move(w));
   }
   for (int i = 0; i < slider_rows; ++i) {
@@ -199,7 +202,8 @@ std::string help_note(const Widget& w) {
       return w.label + ": opens the " + w.label +
              " menu - actions in this menu require that objects be selected first.";
     case WidgetType::OpButton:
-      return w.label + ": " + w.op->help + " Select: " + describe_inputs(*w.op, w.choice) + ".";
+      return w.label + ": " + w.op->help + " Select: " +
+             describe_inputs(*w.op, w.choice, w.alternative) + ".";
     case WidgetType::SystemButton:
       return w.label + ": " + kSystem[static_cast<int>(*w.system)].help;
     case WidgetType::Slider: {

@@ -394,6 +394,10 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
   for (const auto& [k, v] : layer().view(user).slider_values) in.values[k] = v;
   for (const auto& [k, v] : sliders) in.values[k] = v;
   in.choice = choice;
+  std::optional<std::string> alternative;
+  for (const std::string& a : interaction::alternative_buttons(*op))
+    if (cmd.contains(a)) alternative = a;
+  in.alternative = alternative;
   const interaction::MappingResult m = interaction::map_selection(*op, in);
   if (!m.command) fail(sc.line, "the PIP cannot build this from its inputs: " + m.error);
   if (*m.command != expected)
@@ -401,7 +405,8 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
                       describe(*m.command) + " instead of " + describe(expected));
 
   const CommandOutcome ref = reference_.apply(nlohmann::json(cmd));
-  const std::string button = "op:" + name + (choice ? ":" + *choice : std::string());
+  const std::string button =
+      "op:" + name + (choice ? ":" + *choice : alternative ? ":" + *alternative : std::string());
 
   // Sliders first, with nothing selected that they would change.
   for (const auto& id : layer().view(user).selection)

@@ -13,6 +13,7 @@
 //     field cannot be filled an earlier one tries its next candidate, so
 //     `revolve` takes [axis line, profile curve] in either order;
 //   * every selected object must be used;
+//   * a button for an alternative (circle:center) tries only that one;
 //   * numeric fields named like a PIP slider (parameter, angle) take the
 //     slider's value; a named choice (project onto "xy") comes from the
 //     button; other non-reference fields are left to their defaults, and an
@@ -43,6 +44,10 @@ struct MappingInput {
   std::map<std::string, double, std::less<>> values;
   /// The button's choice for a named field ("xy").
   std::optional<std::string> choice;
+  /// The button's alternative: only the alternative (of its one_of group)
+  /// holding this field is tried ("center": a circle by centre, point and
+  /// plane point, although three points would also fill `through`).
+  std::optional<std::string> alternative;
 };
 
 struct MappingResult {
@@ -55,7 +60,15 @@ MappingResult map_selection(const OperationSpec& op, const MappingInput& in);
 
 /// "three points (through) — or center, point and plane_point (points)":
 /// what to select for `op`, from its FieldSpecs.
-std::string describe_inputs(const OperationSpec& op, const std::optional<std::string>& choice = {});
+std::string describe_inputs(const OperationSpec& op, const std::optional<std::string>& choice = {},
+                            const std::optional<std::string>& alternative = {});
+
+/// Alternatives of `op` that need their own PIP button: every alternative
+/// after the first of a one_of group whose first alternative and itself are
+/// both made of references only (so one selection could fill either; the
+/// plain button takes the first). Each is named by its first field
+/// ("center" for circle).
+std::vector<std::string> alternative_buttons(const OperationSpec& op);
 
 /// "2 points and a curve" for messages.
 std::string describe_selection(const std::vector<SelectedObject>& selection);

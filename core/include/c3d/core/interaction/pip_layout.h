@@ -20,7 +20,8 @@
 //
 // Widget names (used in UI events and by tests): "menu_left", "menu_right",
 // "tab:<menu>", "op:<operation>" (and "op:<operation>:<choice>" for a choice
-// of a named field such as project's "xy"), "sys:<button>", "slider:<field>".
+// of a named field such as project's "xy", or for an alternative such as
+// circle's "center"), "sys:<button>", "slider:<field>".
 #include <optional>
 #include <string>
 #include <string_view>
@@ -96,6 +97,7 @@ struct Widget {
   std::optional<Menu> menu;               // MenuTab
   const OperationSpec* op = nullptr;      // OpButton
   std::optional<std::string> choice;      // OpButton with a named choice ("xy")
+  std::optional<std::string> alternative; // OpButton for one alternative ("center")
   std::optional<SystemButton> system;     // SystemButton
   const SliderSpec* slider = nullptr;     // Slider
   std::string label;                      // text on the widget
@@ -105,7 +107,8 @@ struct Widget {
 struct OpButton {
   const OperationSpec* op;
   std::optional<std::string> choice;
-  std::string name;  // "op:circle", "op:project:xy"
+  std::string name;  // "op:circle", "op:project:xy", "op:circle:center"
+  std::optional<std::string> alternative;  // input_mapping.h alternative_buttons()
 };
 
 class PipLayout {
@@ -122,7 +125,9 @@ class PipLayout {
   /// Offset after the left (items shift right) or right (items shift left) arrow.
   int scrolled(int offset, bool right_arrow) const;
   /// The buttons of a menu: its operations in registry order, each followed
-  /// by one button per choice of a named field (RefOrName with choices).
+  /// by one button per choice of a named field (RefOrName with choices) and
+  /// one per further alternative that one selection could also fill
+  /// (circle:center: centre, point, plane point rather than three points).
   const std::vector<OpButton>& buttons(Menu m) const;
   /// Whether the menu shows the sliders (the menu holds an operation with a
   /// settable field named like a slider: Transform).
