@@ -560,9 +560,15 @@ void Student::set(const ScriptCommand& sc, int64_t user) {
       if (value.get<bool>() == o.definition.attributes.visible)
         approximate(sc.line, "the frame is already " + std::string(value.get<bool>() ? "shown" : "hidden"));
       else {
+        // The Frenet toggle with the frame's curve and point selected (a
+        // hidden frame cannot be pointed at).
+        const Ref* curve = std::get_if<Ref>(&o.definition.fields[op.field_index("curve")]);
+        const Ref* point = std::get_if<Ref>(&o.definition.fields[op.field_index("point")]);
+        if (!curve || !point) fail(sc.line, "internal: a frame without curve and point");
         deselect(user);
-        select(sc.line, user, {sid});
+        select(sc.line, user, {session().id_of_slot(curve->slot), session().id_of_slot(point->slot)});
         p_.press_widget(user, "sys:frenet");
+        deselect(user);
       }
     } else if (key == "layer") {
       set_active_layer(user, value.get<int64_t>());
