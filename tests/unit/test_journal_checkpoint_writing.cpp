@@ -85,6 +85,42 @@ TEST(JournalCheckpointWriting, RecorderWritesTheLiveCapturesEveryNthCommand) {
   EXPECT_TRUE(v.intact && v.closed) << v.message;
 }
 
+TEST(JournalCheckpointWriting, ShadowRunsBesideTheLiveConstructionWithTheSameBytes) {
+  // The live case: the caller's thread applies each command to its own
+  // construction (cylinders, their intersection curve, a helix: the
+  // geometry kernel busy on both threads at once) and records it; the
+  // recorder's checkpoints are what capturing the live construction gives.
+  const auto& s = session();
+  journal_test::TempDir dir;
+  RecorderOptions o;
+  o.samples_when_full = FullPolicy::Block;
+  o.checkpoint_every = 4;
+  std::vector<Checkpoint> live;
+  {
+    Recorder rec(std::make_unique<SqliteJournalWriter>(dir.file("j.sqlite")), s.journal.session_header, o);
+    Construction c;
+    for (const auto& r : s.journal.records) {
+      if (const auto* cmd = std::get_if<CommandRecord>(&r)) {
+        c.apply(nlohmann::json(cmd->command));
+        rec.record_command(*cmd);
+        if (cmd->seq % 4 == 0) live.push_back({cmd->seq, ConstructionSnapshot::capture(c), state_hash(c)});
+      } else {
+        rec.record(r);
+      }
+    }
+    rec.close();
+    EXPECT_TRUE(rec.stats().checkpoint_error.empty()) << rec.stats().checkpoint_error;
+  }
+  SqliteJournalReader r(dir.file("j.sqlite"));
+  ASSERT_EQ(r.checkpoint_seqs().size(), live.size());
+  for (const auto& cp : live) {
+    const auto got = r.checkpoint_at_or_before(cp.seq);
+    ASSERT_TRUE(got && got->seq == cp.seq);
+    EXPECT_EQ(got->state, cp.state) << "seq " << cp.seq;
+    EXPECT_EQ(got->hash, cp.hash) << "seq " << cp.seq;
+  }
+}
+
 TEST(JournalCheckpointWriting, RecordingTwiceGivesTheSameCheckpointBytes) {
   const auto& s = session();
   journal_test::TempDir dir;

@@ -1,7 +1,9 @@
 #pragma once
-// Internal: the compact, lossless encoding of tracker samples in the rows of
-// `sample_chunks` (docs/journal.md "Sample chunks"). One chunk holds the
-// samples of one committed batch; it is decoded on its own.
+// Internal: codec 1, the sample encoding of schema version 1 (docs/journal.md
+// "Sample chunks"), read in journals migrated from version 1; the encoder is
+// kept for the tests that make version-1 files. Schema version 2 writes
+// sample streams (sample_stream_codec.h). One chunk holds the samples of one
+// committed batch; it is decoded on its own.
 //
 // Per sample: a flags byte, the device id, the record index (as a delta),
 // the time (integer nanoseconds as a delta when t == ns / 1e9 exactly, else
