@@ -34,12 +34,12 @@ fs::path fresh_dir(const std::string& name) {
   return p;
 }
 
-/// Runs c3d-sim with the display variables removed (headless); its messages
-/// are shown when it fails.
-int run_sim(const std::string& args) {
+/// Runs c3d-sim with the display variables removed (headless) and `env`
+/// set; its messages are shown when it fails.
+int run_sim_with_env(const std::string& env, const std::string& args) {
   const fs::path log = fs::path(C3D_BINARY_DIR) / "render_test_out" / "c3d-sim.log";
-  const std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + C3D_SIM_BINARY + " replay " +
-                          args + " > " + log.string() + " 2>&1";
+  const std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + env + " " + C3D_SIM_BINARY +
+                          " replay " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (code != 0) {
@@ -48,6 +48,7 @@ int run_sim(const std::string& args) {
   }
   return code;
 }
+int run_sim(const std::string& args) { return run_sim_with_env("", args); }
 
 std::string bytes_of(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -100,6 +101,25 @@ TEST(RenderReplay, FramesAreByteIdenticalAcrossProcessesWithoutADisplay) {
   ASSERT_EQ(png_count(a), 3u);
   for (const char* f : {"frame_000000.png", "frame_000001.png", "frame_000002.png"})
     EXPECT_EQ(bytes_of(a / f), bytes_of(b / f)) << f;
+}
+
+TEST(RenderReplay, FramesDoNotDependOnLlvmpipesThreadCount) {
+  const fs::path a = fresh_dir("threads_1"), b = fresh_dir("threads_3");
+  const std::string args = " --snapshot 20 --size 320x180 -q";
+  ASSERT_EQ(run_sim_with_env("LP_NUM_THREADS=1", kHelixSession + " -o " + a.string() + args), 0);
+  ASSERT_EQ(run_sim_with_env("LP_NUM_THREADS=3", kHelixSession + " -o " + b.string() + args), 0);
+  EXPECT_EQ(bytes_of(a / "snapshot_20.000.png"), bytes_of(b / "snapshot_20.000.png"));
+}
+
+TEST(RenderReplay, VideoIsWrittenWithMp4v) {
+  const fs::path dir = fresh_dir("video");
+  ASSERT_EQ(run_sim(kElementary + " -o " + dir.string() + " --fps 4 --size 160x96 --video " +
+                    (dir / "v.mp4").string() + " -q"),
+            0);
+  ASSERT_TRUE(fs::exists(dir / "v.mp4"));
+  EXPECT_GT(fs::file_size(dir / "v.mp4"), 1000u);
+  EXPECT_EQ(bytes_of(dir / "v.mp4").substr(4, 4), "ftyp");  // an MP4 container
+  EXPECT_EQ(png_count(dir), 0u);  // --video alone writes no PNG sequence
 }
 
 TEST(RenderReplay, SnapshotStereoAndContactSheet) {

@@ -46,6 +46,31 @@ TEST_F(SynthCli, WritesASessionThatVerifies) {
   EXPECT_NE(replay.find("\"op\":\"line\""), std::string::npos);
 }
 
+TEST_F(SynthCli, JsonLinesOutputWithStudentAndExerciseImportsAndVerifies) {
+  const auto script = write_script("jl.jsonl",
+                                   "{\"op\":\"point\",\"id\":\"A\",\"at\":[0,0,0]}\n"
+                                   "{\"op\":\"point\",\"id\":\"B\",\"at\":[0.2,0.1,0]}\n"
+                                   "{\"op\":\"line\",\"id\":\"l\",\"through\":[\"A\",\"B\"]}\n");
+  const auto out = temp_path("session.jsonl");
+  const CliRun r = synth(script + " -o " + out + " --student ada --exercise lines");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(out);
+  std::string first;
+  std::getline(in, first);
+  const auto header = nlohmann::json::parse(first);
+  EXPECT_EQ(header["format"], "c3d-session");
+  EXPECT_EQ(header["student"], "ada");
+  EXPECT_EQ(header["exercise"], "lines");
+  EXPECT_EQ(header["generator"], "c3d-sim synth");
+  const auto db = temp_path("imported.sqlite");
+  std::string log;
+  ASSERT_EQ(run(std::string(C3D_BINARY) + " journal import " + out + " " + db, &log), 0) << log;
+  EXPECT_EQ(run(std::string(C3D_BINARY) + " replay --verify " + db, &log), 0) << log;
+  EXPECT_EQ(run(std::string(C3D_BINARY) + " replay --verify " + out, &log), 0) << log;
+  // Never overwritten.
+  EXPECT_EQ(synth(script + " -o " + out).code, 1);
+}
+
 TEST_F(SynthCli, MalformedLineIsNamedAndExits1) {
   const auto script = write_script("bad.jsonl",
                                    "{\"op\":\"point\",\"id\":\"A\",\"at\":[0,0,0]}\n"

@@ -295,6 +295,51 @@ TEST(SynthClosedLoop, EveryAlternativeOfTheRegistryIsPerformedExactly) {
   EXPECT_EQ(commands_of(journal.records)[3].command["center"], r.ids.at("A"));
 }
 
+TEST(SynthClosedLoop, LayersPartsFrenetToggleAndHeightGiveTheScriptsObjects) {
+  // Performed with Layer +/-, To layer, Next, the Frenet toggle (a hidden
+  // frame is shown again with its curve and point selected) and the
+  // parameter slider for a height of 2 pi * 0.02.
+  const Script script = script_of(R"(
+{"op":"point","id":"A","at":[0,0,0]}
+{"op":"point","id":"B","at":[0.2,0,0],"layer":2}
+{"op":"point","id":"C","at":[0.2,0.2,0]}
+{"op":"point","id":"D","at":[0.6,0,0]}
+{"op":"point","id":"E","at":[0.7,0,0]}
+{"op":"point","id":"G","at":[0.6,0.1,0]}
+{"op":"circle","id":"k1","through":["A","B","C"]}
+{"op":"circle","id":"k2","through":["D","E","G"]}
+{"op":"common_tangent","id":"t","circles":["k1","k2"],"index":2}
+{"op":"set","id":"t","index":3}
+{"op":"set","id":"t","layer":4}
+{"op":"point","id":"Z","at":[0,0.4,0.3]}
+{"op":"line","id":"ax","through":["A","Z"]}
+{"op":"helix","id":"h","axis":"ax","point":"C","height":0.12566370614359174}
+{"op":"point_on","id":"X","object":"h","t":3.0}
+{"op":"frenet_frame","id":"F","curve":"h","point":"X"}
+{"op":"set","id":"F","visible":false}
+{"op":"set","id":"F","visible":true}
+)");
+  MemoryJournal journal;
+  const SynthResult r = synthesize(script, {}, journal);
+  EXPECT_FALSE(r.exact);  // Next adds commands, the glued point is clicked at t = 3
+  const LayerReplay replay = replay_samples(journal.records);
+  ASSERT_EQ(command_text(replay.commands), command_text(commands_of(journal.records)));
+  const auto expected = evaluate(script);
+  const auto difference = compare_constructions(*expected, *replay.construction, r.ids,
+                                                {.absolute = 1e-9, .relative = 1e-9});
+  EXPECT_FALSE(difference) << *difference;
+  for (const auto& [id, sid] : r.ids) {
+    const auto a = expected->find(id)->definition.attributes;
+    const auto b = replay.construction->find(sid)->definition.attributes;
+    EXPECT_EQ(a.layer, b.layer) << id;
+    EXPECT_EQ(a.visible, b.visible) << id;
+  }
+  std::size_t frenet_toggles = 0;
+  for (const auto& rec : journal.records)
+    if (const auto* e = std::get_if<journal::EventRecord>(&rec); e && e->key == "frenet") ++frenet_toggles;
+  EXPECT_EQ(frenet_toggles, 2u);
+}
+
 TEST(SynthClosedLoop, EveryOperationHasACase) {
   for (const auto& op : OperationRegistry::builtin().all())
     EXPECT_TRUE(cases().count(op->name)) << op->name;

@@ -101,19 +101,35 @@ const FontRasterizer::Glyph& FontRasterizer::glyph(uint32_t cp, int size) {
     for (int r = 0; r < g.rows; ++r)
       for (int c = 0; c < g.width; ++c)
         g.coverage[static_cast<std::size_t>(r) * g.width + c] = bm.buffer[r * bm.pitch + c];
+    const int rw = g.width + 2, rh = g.rows + 2;
+    g.rim.assign(static_cast<std::size_t>(rw) * rh, 0);
+    for (int r = 0; r < rh; ++r)
+      for (int c = 0; c < rw; ++c) {
+        uint8_t m = 0;
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc) {
+            const int sr = r - 1 + dr, sc = c - 1 + dc;
+            if (sr >= 0 && sr < g.rows && sc >= 0 && sc < g.width)
+              m = std::max(m, g.coverage[static_cast<std::size_t>(sr) * g.width + sc]);
+          }
+        g.rim[static_cast<std::size_t>(r) * rw + c] = m;
+      }
   }
   return glyphs_.emplace(key, std::move(g)).first->second;
 }
 
-void FontRasterizer::blit(Image& image, int x, int y, const Glyph& g, const Color& color) {
+void FontRasterizer::blit(Image& image, int x0, int y0, int w, int h, const uint8_t* coverage,
+                          const Color& color) const {
   const float rgb[3] = {color.r, color.g, color.b};
-  for (int r = 0; r < g.rows; ++r) {
-    const int py = y - g.top + r;
-    if (py < 0 || py >= image.height) continue;
-    for (int c = 0; c < g.width; ++c) {
-      const int px = x + g.left + c;
-      if (px < 0 || px >= image.width) continue;
-      const float a = color.a * g.coverage[static_cast<std::size_t>(r) * g.width + c] / 255.0f;
+  const int ymin = std::max(0, clip_.y0), ymax = std::min(image.height, clip_.y1);
+  const int xmin = std::max(0, clip_.x0), xmax = std::min(image.width, clip_.x1);
+  for (int r = 0; r < h; ++r) {
+    const int py = y0 + r;
+    if (py < ymin || py >= ymax) continue;
+    for (int c = 0; c < w; ++c) {
+      const int px = x0 + c;
+      if (px < xmin || px >= xmax) continue;
+      const float a = color.a * coverage[static_cast<std::size_t>(r) * w + c] / 255.0f;
       if (a <= 0) continue;
       uint8_t* p = image.at(px, py);
       if (image.channels == 1) {
@@ -135,15 +151,20 @@ void FontRasterizer::draw(Image& image, float x, float y, std::string_view text,
     const int base = static_cast<int>(std::lround(y));
     for (uint32_t cp : cps) {
       const Glyph& g = glyph(cp, size);
-      blit(image, static_cast<int>(pen) + dx, base + dy, g, col);
+      blit(image, static_cast<int>(pen) + dx + g.left, base + dy - g.top, g.width, g.rows, g.coverage.data(), col);
       pen += std::round(g.advance);
     }
   };
   if (outline) {
     const Color dark{0.0f, 0.0f, 0.0f, 0.8f * color.a};
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dx || dy) pass(dx, dy, dark);
+    float pen = std::round(x);
+    const int base = static_cast<int>(std::lround(y));
+    for (uint32_t cp : cps) {
+      const Glyph& g = glyph(cp, size);
+      if (!g.rim.empty())
+        blit(image, static_cast<int>(pen) + g.left - 1, base - g.top - 1, g.width + 2, g.rows + 2, g.rim.data(), dark);
+      pen += std::round(g.advance);
+    }
   }
   pass(0, 0, color);
 }

@@ -72,20 +72,16 @@ void draw_overlays(Image& image, const Scene& scene, const View& view, FontRaste
   if (!scene.labels.empty()) {
     for (const auto& vp : view.viewports) {
       const auto& in = vp.camera.intrinsics;
-      // Labels clipped to their viewport: draw into a copy of it, then put it back.
-      Image sub(in.width, in.height, 3);
-      for (int y = 0; y < in.height; ++y)
-        std::memcpy(sub.row(y), image.at(vp.x, vp.y + y), sub.stride());
+      font.clip(vp.x, vp.y, vp.x + in.width, vp.y + in.height);
       for (const auto& label : scene.labels) {
         Vec2 px;
         if (!vp.camera.project(label.anchor, px)) continue;
         if (vp.camera.to_camera(label.anchor).z() > vp.camera.far_clip) continue;
-        font.draw(sub, static_cast<float>(px.x()) + label.offset.x(),
-                  static_cast<float>(px.y()) - label.offset.y(), label.text, label.pixel_size,
+        font.draw(image, vp.x + static_cast<float>(px.x()) + label.offset.x(),
+                  vp.y + static_cast<float>(px.y()) - label.offset.y(), label.text, label.pixel_size,
                   label.color, label.outline);
       }
-      for (int y = 0; y < in.height; ++y)
-        std::memcpy(image.at(vp.x, vp.y + y), sub.row(y), sub.stride());
+      font.no_clip();
     }
   }
   for (const auto& r : scene.overlay_rects) fill_rect(image, r.x0, r.y0, r.x1, r.y1, r.color);

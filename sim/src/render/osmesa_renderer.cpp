@@ -113,12 +113,17 @@ class OsMesaRenderer final : public Renderer {
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
     glFinish();
-    std::vector<uint8_t> rgba(static_cast<std::size_t>(view.width) * view.height * 4);
+    std::vector<uint8_t>& rgba = readback_;  // kept: no fresh pages every frame
+    rgba.resize(static_cast<std::size_t>(view.width) * view.height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, view.width, view.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     if (GLenum err = glGetError(); err != GL_NO_ERROR)
       throw RenderError("OpenGL error " + std::to_string(err) + " while rendering");
-    Image image(view.width, view.height, 3);
+    Image image;
+    image.width = view.width;
+    image.height = view.height;
+    image.channels = 3;
+    image.pixels.resize(static_cast<std::size_t>(view.width) * view.height * 3);
     for (int y = 0; y < view.height; ++y) {  // GL rows are bottom-up
       const uint8_t* src = rgba.data() + static_cast<std::size_t>(view.height - 1 - y) * view.width * 4;
       uint8_t* dst = image.row(y);
@@ -538,6 +543,7 @@ class OsMesaRenderer final : public Renderer {
   Eigen::Matrix4f view_ = Eigen::Matrix4f::Identity(), projection_ = Eigen::Matrix4f::Identity();
   uint64_t frame_ = 0;
   RenderStats stats_;
+  std::vector<uint8_t> readback_;
 };
 
 }  // namespace

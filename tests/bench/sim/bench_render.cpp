@@ -90,16 +90,28 @@ Fixture& fixture() {
   return f;
 }
 
+/// Arguments: labels on/off, grid on/off (where the time beyond the raw
+/// triangles goes).
 void BM_Render200ObjectScene(benchmark::State& state) {
   Fixture& f = fixture();
-  Scene scene = f.builder.build(f.c, f.display);
+  DisplayState d = f.display;
+  d.options.labels = state.range(0) != 0;
+  d.options.grid = state.range(1) != 0;
+  Scene scene = f.builder.build(f.c, d);
   f.renderer->render(scene, f.camera);  // uploads once
   for (auto _ : state) benchmark::DoNotOptimize(f.renderer->render(scene, f.camera));
   state.counters["objects"] = static_cast<double>(f.c.size());
   state.counters["triangles"] = static_cast<double>(scene.triangle_count());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Render200ObjectScene)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render200ObjectScene)
+    ->ArgNames({"labels", "grid"})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 /// The same frame with the scene rebuilt from the cache each time (what a
 /// replay does per frame when nothing changed).
