@@ -64,7 +64,32 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   const auto world = estimate_rig_pose(rig_.world, out.detections, camera_, options_.pose);
   out.world_visible = world.has_value();
   if (auto e = update(rig_.camera_device, world_, world.has_value())) out.events.push_back(*e);
-  if (world) {
+  if (world && options_.static_camera) {
+    // The mean over the views with the most tags; quaternions summed on one hemisphere.
+    const Eigen::Isometry3d raw = world->camera_from_rig.inverse();
+    if (world->tags.size() > static_tags_) {
+      static_tags_ = world->tags.size();
+      static_count_ = 0;
+      static_position_sum_.setZero();
+      static_rotation_sum_.setZero();
+    }
+    if (world->tags.size() == static_tags_) {
+      Eigen::Quaterniond q(raw.rotation());
+      Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
+      if (static_count_ > 0 && v.dot(static_rotation_sum_) < 0) v = -v;
+      static_rotation_sum_ += v;
+      static_position_sum_ += raw.translation();
+      ++static_count_;
+      const Eigen::Vector4d m = static_rotation_sum_.normalized();
+      Eigen::Isometry3d mean = Eigen::Isometry3d::Identity();
+      mean.linear() = Eigen::Quaterniond(m[0], m[1], m[2], m[3]).toRotationMatrix();
+      mean.translation() = static_position_sum_ / static_cast<double>(static_count_);
+      held_world_from_camera_ = mean;
+      held_raw_ = mean;
+    }
+    out.world_from_camera = held_world_from_camera_;
+    out.raw_world_from_camera = held_raw_;
+  } else if (world) {
     const Eigen::Isometry3d raw = world->camera_from_rig.inverse();
     out.raw_world_from_camera = raw;
     out.world_from_camera = smooth(world_, raw, t);

@@ -32,8 +32,10 @@ struct TrackerOptions {
   /// A rig not seen for this many consecutive frames is lost (fewer misses
   /// are bridged: no sample, no event).
   int lost_after_frames = 3;
-  /// A camera that does not move (on the table): once the world board has
-  /// been seen its pose is kept while the board is hidden.
+  /// A camera that does not move (on the table): its pose is the mean of the
+  /// board's poses over the frames that saw the most board tags (a pen over
+  /// the board hides some and must not shake the world), and is kept while
+  /// the board is hidden.
   bool static_camera = false;
 };
 
@@ -99,6 +101,11 @@ class RigTracker {
   RigState world_;
   std::map<std::string, RigState> devices_;
   std::optional<Eigen::Isometry3d> held_world_from_camera_, held_raw_;
+  // Static camera: the running mean of the best views of the board.
+  std::size_t static_tags_ = 0;
+  int64_t static_count_ = 0;
+  Eigen::Vector3d static_position_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector4d static_rotation_sum_ = Eigen::Vector4d::Zero();
 };
 
 }  // namespace c3d::ar

@@ -1,0 +1,55 @@
+#pragma once
+// The loop behind `c3d-ar run`: frames from a source through the session
+// (tracking, samples, interaction layer, journal) to the overlay, shown in a
+// window or written as images or a video; or the desktop mode, where the
+// window's keyboard drives pen and PIP. Per-frame latency (frame in -> overlay
+// out) is measured with a real clock and journaled as ar_latency records,
+// which nothing compares (--no-latency leaves them out, and then a run on a
+// file journals the same bytes every time).
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "c3d/ar_runtime/ar_session.h"
+#include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/frame_source.h"
+#include "c3d/ar_runtime/overlay.h"
+#include "c3d/ar_runtime/rig.h"
+#include "c3d/ar_runtime/rig_tracker.h"
+
+namespace c3d::ar {
+
+struct RunOptions {
+  std::string record;           // journal path (.sqlite); empty: none
+  std::string camera_video;     // the camera frames as a video beside the journal; empty: none
+  bool show = false;            // an OpenCV window
+  std::string out_dir;          // overlay frames as PNG files; empty: none
+  std::string video_out;        // overlay frames as a video; empty: none
+  bool latency = true;          // journal ar_latency records
+  int64_t max_frames = -1;      // stop after this many frames (-1: the whole source)
+  TrackerOptions tracker;
+  ArSessionOptions session;
+  OverlayOptions overlay;
+  std::string source_name;      // for the journal's header
+};
+
+struct RunSummary {
+  int64_t frames = 0;
+  int64_t commands = 0;
+  std::string final_hash;
+  double mean_latency_ms = 0, max_latency_ms = 0;
+  int64_t tracked_frames = 0;  // frames in which the world board was tracked
+};
+
+/// Runs frames from `source`. Throws ArError (or a journal or render error)
+/// for what cannot be done; a partial journal is closed, never removed.
+RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& camera, const RunOptions& options,
+                       Construction& construction);
+/// Desktop mode: no camera; needs options.show (the keys come from the window).
+RunSummary run_desktop(const RunOptions& options, Construction& construction, const CameraModel& view);
+
+/// Writes a summary ("frames ...", "commands ...", "hash ...") for the CLI.
+void print_summary(std::ostream& out, const RunSummary& s);
+
+}  // namespace c3d::ar

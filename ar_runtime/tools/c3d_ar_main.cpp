@@ -1,0 +1,26 @@
+// c3d-ar: the live AR runtime's command line (thin: parsing and exit codes).
+//   c3d-ar calibrate IMAGES... -o camera.yml [--board 9x6] [--square 0.025]
+//   c3d-ar run (--camera N | --video FILE | --images DIR | --desktop) --calib camera.yml --rig rig.json
+//              [--record SESSION.sqlite] [--show | --out DIR | --video-out FILE] ...
+//   c3d-ar synth-video SESSION --rig rig.json --calib camera.yml -o DIR|FILE [--fps 30] [--eye x,y,z --target x,y,z]
+// Exit codes: 0 fine, 1 an error (a message naming the file), 2 a usage error.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+
+#include "ar_commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"c3d-ar: camera, AprilTag tracking and the AR overlay over the same core"};
+  app.require_subcommand(1);
+  c3d::ar::tools::add_calibrate_command(app);
+  c3d::ar::tools::add_run_command(app);
+  c3d::ar::tools::add_synth_video_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return c3d::ar::tools::exit_code();
+}

@@ -1,0 +1,77 @@
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "ar_commands.h"
+#include "c3d/ar_runtime/ar_error.h"
+#include "c3d/ar_runtime/calibration.h"
+
+namespace c3d::ar::tools {
+namespace {
+
+int g_exit = 0;
+
+struct CalibrateArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string board = "9x6";
+  double square = 0.025;
+};
+
+int run_calibrate(const CalibrateArgs& a) {
+  try {
+    ChessboardSpec spec;
+    spec.square = a.square;
+    const auto x = a.board.find('x');
+    if (x == std::string::npos) throw ArError("--board must be COLSxROWS of inner corners, e.g. 9x6");
+    spec.inner_corners = cv::Size(std::stoi(a.board.substr(0, x)), std::stoi(a.board.substr(x + 1)));
+    std::vector<std::string> files;
+    for (const auto& in : a.inputs) {
+      if (std::filesystem::is_directory(in)) {
+        std::vector<std::string> here;
+        for (const auto& e : std::filesystem::directory_iterator(in))
+          if (e.is_regular_file()) here.push_back(e.path().string());
+        std::sort(here.begin(), here.end());
+        files.insert(files.end(), here.begin(), here.end());
+      } else {
+        files.push_back(in);
+      }
+    }
+    std::vector<cv::Mat> images;
+    for (const auto& f : files) {
+      cv::Mat im = cv::imread(f, cv::IMREAD_GRAYSCALE);
+      if (im.empty()) throw ArError(f + ": not an image (or unreadable)");
+      images.push_back(im);
+    }
+    const CalibrationResult r = calibrate_chessboard(images, files, spec);
+    write_camera_file(a.output, r.camera);
+    for (std::size_t i = 0; i < r.used.size(); ++i)
+      std::cout << r.used[i] << ": board found, RMS " << r.view_errors[i] << " px\n";
+    for (const auto& f : r.rejected) std::cout << f << ": board not found (not used)\n";
+    std::cout << "fx " << r.camera.fx << " fy " << r.camera.fy << " cx " << r.camera.cx << " cy " << r.camera.cy
+              << "\navg_reprojection_error " << *r.camera.avg_reprojection_error << " px\nwrote " << a.output << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "c3d-ar calibrate: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+int exit_code() { return g_exit; }
+void set_exit_code(int code) { g_exit = code; }
+
+void add_calibrate_command(CLI::App& app) {
+  auto args = std::make_shared<CalibrateArgs>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate a camera from chessboard images (OpenCV)");
+  cmd->add_option("images", args->inputs, "Chessboard images (or folders of them)")->required();
+  cmd->add_option("-o,--output", args->output, "Camera file to write (OpenCV YAML)")->required();
+  cmd->add_option("--board", args->board, "Inner corners COLSxROWS (default 9x6)");
+  cmd->add_option("--square", args->square, "Edge of a square in metres (default 0.025)");
+  cmd->callback([args] { set_exit_code(run_calibrate(*args)); });
+}
+
+}  // namespace c3d::ar::tools

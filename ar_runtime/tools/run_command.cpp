@@ -1,0 +1,89 @@
+#include <iostream>
+#include <memory>
+
+#include "ar_commands.h"
+#include "c3d/ar_runtime/ar_error.h"
+#include "c3d/ar_runtime/ar_runner.h"
+
+namespace c3d::ar::tools {
+namespace {
+
+struct RunArgs {
+  int camera = -1;
+  std::string video, images, calib, rig, record, out, video_out, save_camera;
+  bool desktop = false, show = false, no_latency = false, static_camera = false, no_filter = false;
+  double fps = 30;
+  int64_t max_frames = -1;
+  int width = 0, height = 0;
+};
+
+int run(const RunArgs& a) {
+  try {
+    RunOptions o;
+    o.record = a.record;
+    o.show = a.show;
+    o.out_dir = a.out;
+    o.video_out = a.video_out;
+    o.camera_video = a.save_camera;
+    o.latency = !a.no_latency;
+    o.max_frames = a.max_frames;
+    o.tracker.static_camera = a.static_camera;
+    o.tracker.filter = !a.no_filter;
+    Construction construction;
+    RunSummary s;
+    if (a.desktop) {
+      const CameraModel view = a.calib.empty() ? CameraModel::from_fov(1280, 720, 60) : read_camera_file(a.calib);
+      s = run_desktop(o, construction, view);
+    } else {
+      if (a.calib.empty() || a.rig.empty()) throw ArError("--calib and --rig are needed (except with --desktop)");
+      const CameraModel camera = read_camera_file(a.calib);
+      const Rig rig = read_rig_file(a.rig);
+      std::unique_ptr<FrameSource> source;
+      if (a.camera >= 0) source = open_camera(a.camera, camera.width, camera.height);
+      else if (!a.video.empty()) source = open_video_file(a.video);
+      else source = open_image_folder(a.images, a.fps);
+      s = run_tracked(*source, rig, camera, o, construction);
+    }
+    print_summary(std::cout, s);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "c3d-ar run: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Track a camera, a video or images (or the keyboard) into a session");
+  auto* cam = cmd->add_option("--camera", a->camera, "Camera device index (OpenCV VideoCapture)");
+  auto* vid = cmd->add_option("--video", a->video, "A video file (its own frame times)");
+  auto* img = cmd->add_option("--images", a->images, "A folder of images in name order (frame i at i/fps)");
+  auto* desk = cmd->add_flag("--desktop", a->desktop, "No camera: the keyboard drives pen and PIP (needs --show)");
+  cam->excludes(vid, img, desk);
+  vid->excludes(img, desk);
+  img->excludes(desk);
+  cmd->add_option("--calib", a->calib, "Camera file (OpenCV YAML, c3d-ar calibrate)");
+  cmd->add_option("--rig", a->rig, "Rig file (JSON, docs/ar.md)");
+  cmd->add_option("--record", a->record, "Journal the session to a new SQLite file");
+  cmd->add_option("--save-camera", a->save_camera, "The camera frames as a video beside the journal (.avi/.mkv/.mp4)");
+  cmd->add_flag("--show", a->show, "Show the overlay in a window (space: pen button, mouse: pen button, q/Esc: quit)");
+  cmd->add_option("--out", a->out, "Write the overlay frames as PNG files into DIR");
+  cmd->add_option("--video-out", a->video_out, "Write the overlay frames as a video");
+  cmd->add_option("--fps", a->fps, "Frames per second of --images (default 30)");
+  cmd->add_option("--max-frames", a->max_frames, "Stop after this many frames");
+  cmd->add_flag("--no-latency", a->no_latency, "Do not journal per-frame latency (byte-identical journals of a file)");
+  cmd->add_flag("--static-camera", a->static_camera, "The camera stands still (on the table)");
+  cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing");
+  cmd->callback([a] {
+    if (a->camera < 0 && a->video.empty() && a->images.empty() && !a->desktop) {
+      std::cerr << "c3d-ar run: one of --camera, --video, --images or --desktop is needed\n";
+      set_exit_code(2);
+      return;
+    }
+    set_exit_code(run(*a));
+  });
+}
+
+}  // namespace c3d::ar::tools

@@ -1,0 +1,113 @@
+// AR runtime benchmarks: detection + pose + filter per frame (the tracker)
+// beside raw apriltag_detector_detect on the same frames, at 640x480 and
+// 1280x720; and the end-to-end frame (tracking, interaction layer, overlay
+// through OSMesa) at 640x480. Frames are painted by homography: the example
+// rig's world board, pen and PIP seen from half a metre.
+#include <benchmark/benchmark.h>
+
+#include <apriltag/apriltag.h>
+
+#include <map>
+
+#include <opencv2/imgproc.hpp>
+
+#include "c3d/ar_runtime/ar_session.h"
+#include "c3d/ar_runtime/overlay.h"
+#include "c3d/ar_runtime/rig_tracker.h"
+#include "c3d/ar_runtime/tag_scene.h"
+
+namespace c3d::ar {
+namespace {
+
+Rig bench_rig() {
+  return parse_rig(nlohmann::ordered_json::parse(R"({
+    "world": {"tags": [
+      {"id": 0, "size": 0.08, "center": [-0.06, 0.06, 0.0]}, {"id": 1, "size": 0.08, "center": [0.06, 0.06, 0.0]},
+      {"id": 2, "size": 0.08, "center": [-0.06, -0.06, 0.0]}, {"id": 3, "size": 0.08, "center": [0.06, -0.06, 0.0]}]},
+    "devices": {
+      "pen0": {"tags": [{"id": 10, "size": 0.04, "center": [-0.07, 0.0, 0.005]}]},
+      "pip0": {"tags": [{"id": 30, "size": 0.05, "center": [-0.05, 0.0, 0.0]}, {"id": 31, "size": 0.05, "center": [0.05, 0.0, 0.0]}]}}
+  })"));
+}
+
+Eigen::Isometry3d look_at(const Vec3& eye, const Vec3& target) {
+  const Vec3 z = (target - eye).normalized();
+  const Vec3 x = z.cross(Vec3::UnitZ()).normalized();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = z.cross(x);
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
+}
+
+struct Scene {
+  Rig rig = bench_rig();
+  CameraModel cam;
+  cv::Mat frame;
+  explicit Scene(int w, int h) : cam(CameraModel::from_fov(w, h, 60)) {
+    TagScene scene(rig);
+    Eigen::Isometry3d pen = Eigen::Isometry3d::Identity(), pip = Eigen::Isometry3d::Identity();
+    pen.translation() = Vec3(-0.12, 0.05, 0.06);
+    pip.translation() = Vec3(0.1, -0.14, 0.03);
+    PaintOptions po;
+    po.gray = true;
+    frame = paint_quads(cam, look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}).inverse(),
+                        scene.quads({{"pen0", pen}, {"pip0", pip}}), po);
+  }
+};
+
+void BM_RawApriltagDetect(benchmark::State& state) {
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  TagDetector detector;  // the same detector settings (2 threads, decimate 2)
+  image_u8_t im{s.frame.cols, s.frame.rows, static_cast<int32_t>(s.frame.step[0]), s.frame.data};
+  for (auto _ : state) {
+    zarray_t* d = apriltag_detector_detect(detector.raw(), &im);
+    benchmark::DoNotOptimize(zarray_size(d));
+    apriltag_detections_destroy(d);
+  }
+}
+
+void BM_TrackerFrame(benchmark::State& state) {
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  RigTracker tracker(s.rig, s.cam);
+  int64_t i = 0;
+  std::size_t devices = 0;
+  for (auto _ : state) {
+    const auto f = tracker.process(s.frame, i, static_cast<double>(i) / 30.0);
+    devices = f.devices.size();
+    ++i;
+  }
+  state.counters["devices"] = static_cast<double>(devices);
+}
+
+void BM_EndToEnd640(benchmark::State& state) {
+  Scene s(640, 480);
+  RigTracker tracker(s.rig, s.cam);
+  Construction c;
+  ArSession session(tracker, c);
+  Overlay overlay(s.cam);
+  cv::Mat bgr;
+  cv::cvtColor(s.frame, bgr, cv::COLOR_GRAY2BGR);
+  // A few objects to draw.
+  c.apply(nlohmann::json::parse(R"({"op": "point", "id": "A", "at": [0, 0, 0.05]})"));
+  c.apply(nlohmann::json::parse(R"({"op": "point", "id": "B", "at": [0.1, 0.05, 0.08]})"));
+  c.apply(nlohmann::json::parse(R"({"op": "line", "id": "l", "through": ["A", "B"]})"));
+  c.apply(nlohmann::json::parse(R"({"op": "sphere", "id": "s", "center": "A", "point": "B"})"));
+  int64_t i = 0;
+  for (auto _ : state) {
+    const auto out = session.process_frame(Frame{bgr, static_cast<double>(i) / 30.0, i});
+    const cv::Mat composed = overlay.compose(bgr, out.tracked.world_from_camera, c, session.layer());
+    benchmark::DoNotOptimize(composed.data);
+    ++i;
+  }
+}
+
+BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EndToEnd640)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace c3d::ar
+
+BENCHMARK_MAIN();
