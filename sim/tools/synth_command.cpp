@@ -19,10 +19,13 @@ struct SynthCommandOptions {
   synth::SynthOptions synth;
   bool noise = false;
   bool quiet = false;
+  std::string student, exercise;
 };
 
 int run_synth(const SynthCommandOptions& o) {
   synth::SynthOptions opt = o.synth;
+  if (!o.student.empty()) opt.header_extra["student"] = o.student;
+  if (!o.exercise.empty()) opt.header_extra["exercise"] = o.exercise;
   if (o.noise) {  // a typical optical tracker, unless given one by one
     if (opt.noise.position == 0) opt.noise.position = 0.0005;
     if (opt.noise.rotation == 0) opt.noise.rotation = 0.2;
@@ -69,8 +72,11 @@ Runner add_synth_command(CLI::App& app) {
       "synth", "Synthesize a session in which a person performs a construction script");
   cmd->add_option("script", opt->script, "Construction script (JSON Lines, as for c3d eval)")
       ->required();
-  cmd->add_option("-o,--output", opt->output, "The session journal to write (.sqlite, new)")
+  cmd->add_option("-o,--output", opt->output,
+                  "The session to write (new): a .sqlite journal, or .jsonl (interchange)")
       ->required();
+  cmd->add_option("--student", opt->student, "The header's \"student\" field");
+  cmd->add_option("--exercise", opt->exercise, "The header's \"exercise\" field");
   auto& s = opt->synth;
   cmd->add_option("--rate", s.rate, "Samples per second of each device (default 120)")
       ->check(CLI::Range(1.0, 2000.0));

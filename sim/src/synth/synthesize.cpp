@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "c3d/core/bbox.h"
+#include "c3d/core/journal/session_jsonl.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/state_hash.h"
 #include "synth/motion.h"
@@ -93,7 +95,7 @@ ordered_json header_fields(const Script& script, const SynthOptions& o) {
   std::string text;
   for (const auto& c : script.commands) text += c.command.dump() + "\n";
   const auto& io = o.interaction;
-  return {
+  ordered_json fields = {
       {"generator", "c3d-sim synth"},
       {"script", script.name},
       {"script_sha256", sha256_hex(text)},
@@ -118,7 +120,31 @@ ordered_json header_fields(const Script& script, const SynthOptions& o) {
         {"hash_drag_moves", io.hash_drag_moves},
         {"first_seq", io.first_seq}}},
   };
+  if (o.header_extra.is_object())
+    for (auto it = o.header_extra.begin(); it != o.header_extra.end(); ++it)
+      if (!fields.contains(it.key())) fields[it.key()] = it.value();
+  return fields;
 }
+
+/// The JSON Lines interchange file (session.md), one canonical line a record.
+class JsonlWriter final : public journal::JournalWriter {
+ public:
+  explicit JsonlWriter(const std::string& path) : out_(path, std::ios::binary) {
+    if (!out_) throw journal::JournalError("cannot create '" + path + "'");
+  }
+  void write_header(const journal::SessionHeader& h) override {
+    out_ << journal::session_header_line(h) << '\n';
+  }
+  void append(const journal::Record& r) override { out_ << journal::session_record_line(r) << '\n'; }
+  void append_checkpoint(const journal::Checkpoint&) override {}
+  void flush() override {
+    out_.flush();
+    if (!out_) throw journal::JournalError("writing the session file failed");
+  }
+
+ private:
+  std::ofstream out_;
+};
 
 }  // namespace
 
@@ -171,6 +197,15 @@ SynthResult synthesize_to_file(const Script& script, const SynthOptions& options
                                const std::string& path) {
   bool created = false;
   try {
+    if (path.ends_with(".jsonl")) {
+      if (std::filesystem::exists(path))
+        throw journal::JournalError("'" + path + "' exists (a session is never overwritten)");
+      JsonlWriter writer(path);
+      created = true;
+      SynthResult r = synthesize(script, options, writer);
+      writer.close();
+      return r;
+    }
     journal::SqliteJournalWriter writer(path);
     created = true;
     SynthResult r = synthesize(script, options, writer);

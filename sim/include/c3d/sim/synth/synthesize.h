@@ -83,6 +83,9 @@ struct SynthOptions {
   double tempo = 1.0;
   /// The interaction layer's options (also used when the session is replayed).
   interaction::InteractionOptions interaction;
+  /// More header fields (session.md's optional "student" and "exercise",
+  /// ...), written after the synthesizer's own; keys it writes itself win.
+  nlohmann::ordered_json header_extra = nlohmann::ordered_json::object();
 };
 
 /// What a synthesis produced.
@@ -109,8 +112,9 @@ struct SynthResult {
 SynthResult synthesize(const Script& script, const SynthOptions& options,
                        journal::JournalWriter& out);
 
-/// The same into a new SQLite journal at `path` (refused if it exists),
-/// closed at the end; a failed synthesis removes its partial file.
+/// The same into a new SQLite journal at `path` (refused if it exists), or,
+/// for a path ending in ".jsonl", the JSON Lines interchange file; closed at
+/// the end; a failed synthesis removes its partial file.
 SynthResult synthesize_to_file(const Script& script, const SynthOptions& options,
                                const std::string& path);
 
