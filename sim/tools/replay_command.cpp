@@ -51,17 +51,19 @@ struct ReplayRenderOptions {
 
 /// "hmd0" -> {hmd, 0}; "stereo" = "stereo0"; "observer", "orbit".
 struct ViewChoice {
-  enum class Type { Hmd, Stereo, Observer } type;
+  enum class Type { Hmd, Stereo, Pip, Observer } type;
   int64_t user = 0;
 };
 
 std::optional<ViewChoice> parse_view(const std::string& s) {
   std::smatch m;
-  static const std::regex re("^(hmd|stereo)([0-9]{0,3})$");
+  static const std::regex re("^(hmd|stereo|pip)([0-9]{0,3})$");
   if (s == "observer") return ViewChoice{ViewChoice::Type::Observer};
   if (std::regex_match(s, m, re)) {
     const int64_t user = m[2].length() ? std::stoll(m[2]) : 0;
-    return ViewChoice{m[1] == "hmd" ? ViewChoice::Type::Hmd : ViewChoice::Type::Stereo, user};
+    const auto type = m[1] == "hmd" ? ViewChoice::Type::Hmd
+                      : m[1] == "pip" ? ViewChoice::Type::Pip : ViewChoice::Type::Stereo;
+    return ViewChoice{type, user};
   }
   return std::nullopt;
 }
@@ -109,7 +111,7 @@ int fail(const std::string& message, int code = 1) {
 
 int run(const ReplayRenderOptions& opt) {
   const auto view = parse_view(opt.view);
-  if (!view) return fail("--view must be hmdN, stereoN or observer (got '" + opt.view + "')", 2);
+  if (!view) return fail("--view must be hmdN, stereoN, pipN or observer (got '" + opt.view + "')", 2);
   int width = 0, height = 0;
   if (!parse_size(opt.size, width, height))
     return fail("--size must be WxH with 16 to 8192 pixels a side (got '" + opt.size + "')", 2);
@@ -204,18 +206,25 @@ int run(const ReplayRenderOptions& opt) {
       const double t = times[k];
       const journal::ReplayResult& r = player.advance_to(t);
       if (r.divergence) return fail(opt.session + ": " + r.divergence->describe());
-      const bool hmd_view = view->type != ViewChoice::Type::Observer;
+      const bool hmd_view = view->type == ViewChoice::Type::Hmd || view->type == ViewChoice::Type::Stereo;
       const auto hmd = hmd_view ? player.hmd_pose(view->user) : std::nullopt;
-      const std::optional<int64_t> viewer = hmd ? std::optional<int64_t>(view->user) : std::nullopt;
+      std::optional<interaction::Pose> pip;
+      if (view->type == ViewChoice::Type::Pip)
+        for (const auto& u : player.user_views())
+          if (u.user == view->user) pip = u.pip;
+      const std::optional<int64_t> viewer =
+          hmd || pip ? std::optional<int64_t>(view->user) : std::nullopt;
       Scene scene = builder.build(player.construction(), player.display_state(viewer, display));
       View v;
-      if (hmd && view->type == ViewChoice::Type::Stereo) {
+      if (pip) {
+        v = View::single(pip_camera(*pip, Intrinsics::from_vertical_fov(opt.fov, width, height)));
+      } else if (hmd && view->type == ViewChoice::Type::Stereo) {
         v = hmd_stereo_view(*hmd, intrinsics, opt.eye_distance);
       } else if (hmd) {
         v = View::single(hmd_camera(*hmd, intrinsics));
       } else {
-        if (hmd_view && !told_fallback) {
-          std::cerr << "c3d-sim replay: note: no samples of hmd" << view->user
+        if (view->type != ViewChoice::Type::Observer && !told_fallback) {
+          std::cerr << "c3d-sim replay: note: no samples of " << (hmd_view ? "hmd" : "pip") << view->user
                     << " yet; showing the observer's view until there are\n";
           told_fallback = true;
         }
@@ -263,7 +272,7 @@ Runner add_replay_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("replay", "Replay a session headlessly and render it with OSMesa");
   sub->add_option("session", opt->session, "session file (.sqlite journal or .jsonl)")->required();
   sub->add_option("-o,--out", opt->out_dir, "output folder (PNG frames, snapshots)")->required();
-  sub->add_option("--view", opt->view, "hmdN (user N's HMD), stereoN (side by side) or observer")
+  sub->add_option("--view", opt->view, "hmdN (user N's HMD), stereoN (side by side), pipN (user N's panel) or observer")
       ->capture_default_str();
   sub->add_option("--fps", opt->fps, "frames per second of the output")->capture_default_str();
   sub->add_option("--size", opt->size, "image size WxH (stereo: both eyes together)")->capture_default_str();

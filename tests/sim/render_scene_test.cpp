@@ -7,6 +7,7 @@
 #include "c3d/core/construction.h"
 #include "c3d/sim/render/construction_scene.h"
 #include "c3d/sim/render/renderer.h"
+#include "c3d/sim/render/view_presets.h"
 #include "test_helpers.h"
 
 namespace c3d::sim::render {
@@ -175,6 +176,33 @@ TEST(RenderScene, FramingShowsTheWholeConstruction) {
     EXPECT_GE(px.y(), 0);
     EXPECT_LE(px.y(), 240);
   }
+}
+
+TEST(RenderScene, PipCameraSeesTheWholePanelUprightAndHmdCameraLooksAlongMinusZ) {
+  interaction::Pose pip;
+  pip.position = Vec3(0.2, -0.4, 0.3);
+  pip.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vec3(1, 0.2, 0).normalized()));
+  const Camera cam = pip_camera(pip, Intrinsics::from_vertical_fov(60, 640, 360));
+  Vec2 tl, br, c;
+  ASSERT_TRUE(cam.project(pip.to_world(Vec3(-0.17, 0.12, 0)), tl));
+  ASSERT_TRUE(cam.project(pip.to_world(Vec3(0.17, -0.12, 0)), br));
+  ASSERT_TRUE(cam.project(pip.position, c));
+  EXPECT_NEAR(c.x(), 319.5, 1e-6);
+  EXPECT_NEAR(c.y(), 179.5, 1e-6);
+  EXPECT_GT(tl.x(), 0);   // the panel's top-left corner is at the image's top left
+  EXPECT_GT(tl.y(), 0);
+  EXPECT_LT(br.x(), 640);
+  EXPECT_LT(br.y(), 360);
+  EXPECT_LT(tl.x(), br.x());
+  EXPECT_LT(tl.y(), br.y());
+  interaction::Pose hmd;
+  hmd.position = Vec3(0, -0.9, 0.35);
+  hmd.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()));  // -z to +y
+  const Camera h = hmd_camera(hmd, Intrinsics::from_vertical_fov(60, 64, 48));
+  EXPECT_NEAR((h.forward() - Vec3(0, 1, 0)).norm(), 0, 1e-12);
+  Vec2 above;
+  ASSERT_TRUE(h.project(Vec3(0, 0, 0.6), above));
+  EXPECT_LT(above.y(), 23.5);  // world up is image up
 }
 
 }  // namespace

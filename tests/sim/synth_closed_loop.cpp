@@ -42,9 +42,12 @@ const char* const kBase[] = {
     R"({"op":"point","id":"S0","at":[0,0,0]})",
     R"({"op":"point","id":"S3","at":[0.3,0,0]})",
     R"({"op":"sphere","id":"sp","center":"S0","point":"S3"})",
-    R"({"op":"point_on","id":"Ps","object":"sp","near":[0,0,0.301]})",
+    R"({"op":"point_on","id":"Ps","object":"sp","near":[0,0.2125,0.2125]})",
     R"({"op":"point","id":"T","at":[0.3,0,0.3]})",
-    R"({"op":"line","id":"lT","through":["Ps","T"]})",
+    // A great circle through Ps: a direction tangent to the sphere there
+    // whatever a shaky hand did to Ps and T.
+    R"({"op":"plane","id":"pT","through":["S0","Ps","T"]})",
+    R"({"op":"slice","id":"gS","object":"sp","plane":"pT"})",
     R"({"op":"point","id":"S1","at":[0.1,0,0]})",
     R"({"op":"point","id":"S2","at":[0,0.1,0.05]})",
     R"({"op":"plane","id":"pS","through":["S0","S1","S2"]})",
@@ -124,7 +127,7 @@ const std::map<std::string, std::string>& cases() {
       {"principal_curvatures", R"({"op":"principal_curvatures","id":"X","surface":"sp","point":"Ps"})"},
       {"surface_frame", R"({"op":"surface_frame","id":"X","surface":"sp","point":"Ps"})"},
       {"meusnier_sphere",
-       R"({"op":"meusnier_sphere","id":"X","surface":"sp","point":"Ps","direction":"lT"})"},
+       R"({"op":"meusnier_sphere","id":"X","surface":"sp","point":"Ps","direction":"gS"})"},
       {"distance", R"({"op":"distance","id":"X","of":["A","E"]})"},
       {"angle", R"({"op":"angle","id":"X","of":["lAB","lAC"]})"},
       {"length", R"({"op":"length","id":"X","of":"cv"})"},
@@ -209,6 +212,38 @@ TEST_P(SynthEveryOperation, ReplayedSamplesGiveTheScriptsConstructionExactly) {
   bool made = false;
   for (const auto& c : replay.commands) made |= c.command["op"] == name;
   EXPECT_TRUE(made);
+}
+
+TEST_P(SynthEveryOperation, WithNoiseTheSameObjectsAreBuiltWithinTheNoise) {
+  const std::string& name = GetParam();
+  auto it = cases().find(name);
+  ASSERT_NE(it, cases().end()) << "no synthesis case for the operation '" << name << "': add one";
+  const Script script = script_of(case_script(it->second), name);
+  SynthOptions o;
+  o.noise = {.position = 0.0005, .rotation = 0.2, .latency = 0.015, .drop = 0.01};
+  MemoryJournal journal;
+  SynthResult r;
+  try {
+    r = synthesize(script, o, journal);
+  } catch (const ScriptError& e) {
+    FAIL() << name << " line " << e.line() << ": " << e.what();
+  }
+  const LayerReplay replay = replay_samples(journal.records);
+  ASSERT_EQ(command_text(replay.commands), command_text(commands_of(journal.records)));
+  const auto expected = evaluate(script);
+  // The same objects (ops, kinds, defined or not) ...
+  const auto structure = compare_constructions(*expected, *replay.construction, r.ids,
+                                               {.absolute = 1e300, .relative = 0});
+  EXPECT_FALSE(structure) << *structure;
+  // ... with the free points within a few standard deviations of the jitter.
+  for (const ObjectView& v : expected->objects())
+    if (v.definition.op->name == "point") {
+      const Vec3& a = std::get<PointValue>(*v.evaluation.value).point;
+      const auto w = replay.construction->find(r.ids.at(v.definition.id));
+      ASSERT_TRUE(w && w->evaluation.defined()) << v.definition.id;
+      EXPECT_LT((std::get<PointValue>(*w->evaluation.value).point - a).norm(), 0.003)
+          << v.definition.id;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, SynthEveryOperation, ::testing::ValuesIn(all_operations()),

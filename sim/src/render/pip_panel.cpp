@@ -108,8 +108,7 @@ Image render_pip_panel(const interaction::UserView& view, const interaction::Pip
   // Help note.
   const PixelRect help = to_pixels(PanelGeometry::kHelp);
   fill_rect(im, help.x0 + 8, help.y0 + 8, help.x1 - 8, help.y1 - 4, {0.98f, 0.95f, 0.75f, 1});
-  const auto lines = wrap(font, view.help.empty() ? "Construct3D: point at a button for help" : view.help,
-                          22, help.x1 - help.x0 - 40, 3);
+  const auto lines = wrap(font, view.help, 22, help.x1 - help.x0 - 40, 3);
   for (std::size_t i = 0; i < lines.size(); ++i)
     font.draw(im, help.x0 + 20, help.y0 + 38 + 30 * static_cast<float>(i), lines[i], 22,
               {0.1f, 0.1f, 0.1f, 1});

@@ -1,5 +1,8 @@
 #include "c3d/sim/render/view_presets.h"
 
+#include <algorithm>
+
+#include "c3d/core/interaction/pip_layout.h"
 #include "c3d/sim/render/construction_scene.h"
 
 namespace c3d::sim::render {
@@ -16,6 +19,17 @@ View hmd_stereo_view(const interaction::Pose& hmd, const Intrinsics& per_eye, do
   left.position = hmd.to_world(Vec3(-0.5 * eye_distance, 0, 0));
   right.position = hmd.to_world(Vec3(0.5 * eye_distance, 0, 0));
   return View::side_by_side(hmd_camera(left, per_eye), hmd_camera(right, per_eye));
+}
+
+Camera pip_camera(const interaction::Pose& pip, const Intrinsics& intrinsics) {
+  using interaction::PanelGeometry;
+  const double margin = 1.08;
+  const double distance = std::max(margin * PanelGeometry::kHalfHeight * intrinsics.fy / (0.5 * intrinsics.height),
+                                   margin * PanelGeometry::kHalfWidth * intrinsics.fx / (0.5 * intrinsics.width));
+  Camera c = Camera::look_at(pip.to_world(Vec3(0, 0, distance)), pip.position, pip.axis(1), intrinsics);
+  c.near_clip = 0.01;
+  c.far_clip = 100;
+  return c;
 }
 
 Camera observer_camera(const BBox& bounds, const Intrinsics& intrinsics, double time,
