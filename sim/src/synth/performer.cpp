@@ -227,7 +227,6 @@ void Performer::press_slider(int64_t user, const std::string& name, double fract
   const double y = w->rect.center().y();
   if (opt_.desktop) {
     // The grid point of the virtual pen inside the widget and the slab nearest its centre.
-    const Vec3 cur = tip(user);
     const Vec3 goal = panel_point(user, x, y, 0.01);
     const Vec3 base = reachable(user, goal);
     std::optional<Vec3> best;
@@ -244,7 +243,6 @@ void Performer::press_slider(int64_t user, const std::string& name, double fract
           if (!best || (p - goal).norm() < (*best - goal).norm()) best = p;
         }
     if (!best) throw ScriptError(0, "internal: the virtual pen cannot reach '" + name + "'");
-    (void)cur;
     desktop_reach(user, *best);
     set_button(user, true);
     set_button(user, false);
