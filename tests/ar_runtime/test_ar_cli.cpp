@@ -129,6 +129,22 @@ TEST(ArCli, RunOnAnImageFolderJournalsDeterministically) {
   EXPECT_EQ(run(base + " --record " + (dir / "a.sqlite")).code, 1);
 }
 
+TEST(ArCli, CameraFramesSavedBesideTheJournalRunAgainAsAVideo) {
+  ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
+  TempDir dir;
+  write_frames(dir / "frames");
+  const std::string rig = std::string(C3D_SOURCE_DIR) + "/recordings/ar/example_rig.json";
+  const std::string cam = std::string(C3D_SOURCE_DIR) + "/recordings/ar/webcam_640x480_uncalibrated.yml";
+  const ToolRun a = run(kTool + " run --images " + (dir / "frames") + " --calib " + cam + " --rig " + rig +
+                        " --record " + (dir / "a.sqlite") + " --save-camera " + (dir / "camera.avi"));
+  ASSERT_EQ(a.code, 0) << a.out;
+  const ToolRun b = run(kTool + " run --video " + (dir / "camera.avi") + " --calib " + cam + " --rig " + rig +
+                        " --video-out " + (dir / "overlay.avi"));
+  ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_NE(b.out.find("frames 10 (board tracked in 10)"), std::string::npos) << b.out;
+  EXPECT_GT(fs::file_size(dir / "overlay.avi"), 1000u);
+}
+
 TEST(ArCli, ErrorsNameTheProblemAndUsageErrorsExit2) {
   ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
   TempDir dir;

@@ -1,7 +1,7 @@
 // AR runtime benchmarks: detection + pose + filter per frame (the tracker)
 // beside raw apriltag_detector_detect on the same frames, at 640x480 and
 // 1280x720; and the end-to-end frame (tracking, interaction layer, overlay
-// through OSMesa) at 640x480. Frames are painted by homography: the example
+// through OSMesa) at 640x480, with and without multisampling. Frames are painted by homography: the example
 // rig's world board, pen and PIP seen from half a metre.
 #include <benchmark/benchmark.h>
 
@@ -86,7 +86,9 @@ void BM_EndToEnd640(benchmark::State& state) {
   RigTracker tracker(s.rig, s.cam);
   Construction c;
   ArSession session(tracker, c);
-  Overlay overlay(s.cam);
+  OverlayOptions oo;
+  oo.msaa_samples = static_cast<int>(state.range(0));
+  Overlay overlay(s.cam, oo);
   cv::Mat bgr;
   cv::cvtColor(s.frame, bgr, cv::COLOR_GRAY2BGR);
   // A few objects to draw.
@@ -105,7 +107,8 @@ void BM_EndToEnd640(benchmark::State& state) {
 
 BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_EndToEnd640)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Argument: the overlay's MSAA samples (4 is the default).
+BENCHMARK(BM_EndToEnd640)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace c3d::ar

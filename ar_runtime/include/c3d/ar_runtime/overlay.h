@@ -21,7 +21,7 @@ namespace c3d::ar {
 
 struct OverlayOptions {
   sim::render::Backend backend = sim::render::Backend::OSMesa;
-  int msaa_samples = 4;
+  int msaa_samples = 1;    // 4 doubles the overlay's cost (docs/benchmarks.md); live latency first
   bool grid = false;       // the real desk is in the picture
   bool labels = true;
   int64_t viewer = 0;      // whose HMD the camera is (its HMD is not drawn)
