@@ -5,6 +5,8 @@
 // metre) and the script's construction.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <sstream>
 #include <variant>
 
@@ -12,7 +14,10 @@
 #include "c3d/ar_runtime/ar_session.h"
 #include "c3d/ar_runtime/device_trajectory.h"
 #include "c3d/ar_runtime/synthetic_camera.h"
+#include "c3d/ar_runtime/ar_records.h"
+#include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/scene_writer.h"
+#include "c3d/core/state_hash.h"
 #include "c3d/sim/synth/synthesize.h"
 
 namespace c3d::ar {
@@ -56,7 +61,8 @@ TEST(ArClosedLoop, SyntheticVideoOfASessionGivesItsPosesAndItsConstruction) {
   to.static_camera = true;
   RigTracker tracker(rig, cam, to);
   Construction construction;
-  ArSession ar(tracker, construction);
+  std::vector<journal::Record> journaled;
+  ArSession ar(tracker, construction, [&](const journal::Record& r) { journaled.push_back(r); });
   const double fps = 30;
   const int frames = static_cast<int>(truth.end_time() * fps);
   std::vector<double> raw_mm, raw_deg;
@@ -118,6 +124,25 @@ TEST(ArClosedLoop, SyntheticVideoOfASessionGivesItsPosesAndItsConstruction) {
       EXPECT_EQ(got[k]["through"], want[k]["through"]);
     }
   }
+
+  // The session journals and replays like any other: `c3d replay --verify`
+  // reproduces every recorded hash and ends at this construction's.
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("c3d_ar_closed_loop_" + std::to_string(getpid()) + ".sqlite")).string();
+  std::filesystem::remove(path);
+  {
+    journal::SqliteJournalWriter w(path);
+    w.write_header(ar_session_header(rig, cam, "synthetic camera"));
+    for (const auto& r : journaled) w.append(r);
+    w.close();
+  }
+  FILE* p = popen((std::string(C3D_BINARY) + " replay --verify --hash " + path + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  EXPECT_EQ(pclose(p), 0) << out;
+  EXPECT_NE(out.find(state_hash(construction)), std::string::npos) << out;
+  std::filesystem::remove(path);
 }
 
 }  // namespace
