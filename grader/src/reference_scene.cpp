@@ -18,6 +18,10 @@ std::vector<std::string> place_given(Construction& c, const GivenPositions& posi
       failed.push_back(id);
       continue;
     }
+    // A point already there is left alone: moving it would recompute all that
+    // depends on it (intersections, sweeps) for nothing.
+    if (o->evaluation.defined())
+      if (const auto* now = std::get_if<PointValue>(&*o->evaluation.value); now && now->point == p) continue;
     try {
       c.apply({{"op", "move"}, {"id", id}, {"to", {p.x(), p.y(), p.z()}}});
     } catch (const Error&) {

@@ -126,8 +126,11 @@ class SessionGrader {
     if (commands > limits_.max_commands)
       throw SessionRejected("the session has " + std::to_string(commands) + " commands, more than the grader's bound of " +
                             std::to_string(limits_.max_commands));
+    // Verifying every command's hash costs a hash of the whole construction
+    // per command (quadratic in the session); the hash after the last command
+    // covers the state that is graded, so that one is compared.
     journal::ReplayOptions options;
-    options.verify = true;
+    options.verify = false;
     std::unique_ptr<interaction::InteractionLayer> layer;
     journal::SampleSink sample_sink;
     if (commands == 0 && samples > 0) {
@@ -142,17 +145,26 @@ class SessionGrader {
         for (const auto& rec : out.commands) {
           CommandOutcome outcome;
           if (rec.command.contains("id") && rec.command["id"].is_string()) outcome.id = rec.command["id"].get<std::string>();
-          on_command(rec, outcome, false);
+          on_command(rec, outcome);
         }
       };
     }
     journal::Replayer replayer(reader, *c_, options, journal::as_fast_as_possible(), sample_sink);
     replayer.set_command_sink([&](const journal::CommandRecord& rec, const CommandOutcome& outcome) {
-      on_command(rec, outcome, true);
+      on_command(rec, outcome);
+      last_hash_ = rec.hash;
+      last_seq_ = rec.seq;
     });
     const journal::ReplayResult& res = replayer.advance();
     r_.records = res.records;
     if (res.divergence) throw SessionRejected(res.divergence->describe());
+    if (last_hash_) {
+      charge(c_->size());
+      if (state_hash(*c_) != *last_hash_)
+        throw SessionRejected("the state after the last command (seq " + std::to_string(last_seq_) +
+                              ") does not have the hash recorded with it: the session was edited, or recorded by "
+                              "another build of c3d");
+    }
     for (const auto& id : ex_.given_ids) given_ids_.insert(session_id(id));
   }
 
@@ -193,9 +205,9 @@ class SessionGrader {
                             std::to_string(limits_.max_work) + " work units (commands and recomputations)");
   }
 
-  void on_command(const journal::CommandRecord& rec, const CommandOutcome& outcome, bool hashed) {
+  void on_command(const journal::CommandRecord& rec, const CommandOutcome& outcome) {
     ++r_.commands;
-    charge(1 + outcome.ids.size() + (hashed ? c_->size() : 0));
+    charge(1 + outcome.ids.size());
     if (r_.commands > limits_.max_commands) throw SessionRejected("too many commands");
     if (c_->size() > limits_.max_objects)
       throw SessionRejected("the session makes more than " + std::to_string(limits_.max_objects) +
@@ -410,7 +422,9 @@ class SessionGrader {
   std::vector<std::string> movable_;
   std::map<std::string, nlohmann::ordered_json, std::less<>> made_by_;
   bool given_mismatch_ = false;
-  std::size_t created_ = 0;  // objects the session's commands made so far
+  std::size_t created_ = 0;
+  std::optional<std::string> last_hash_;  // recorded after the last command
+  int64_t last_seq_ = 0;  // objects the session's commands made so far
   std::map<std::string, std::string, std::less<>> to_session_, from_session_;
 };
 

@@ -36,6 +36,9 @@ class FieldErrors {
   }
   void flag(const std::string& f, bool equal) { add(f, equal ? 0.0 : HUGE_VAL, 0.0); }
 
+  /// The worst score so far (0 before any field).
+  double score() const { return first_ ? 0 : result_.score; }
+
   MatchResult finish() {
     if (first_) result_.score = 0, result_.error = 0;
     result_.matches = result_.score <= 1.0;
@@ -66,7 +69,7 @@ double curve_one_way(const CurveGeometry& a, const CurveGeometry& b) {
 }
 
 double surface_one_way(const SurfaceGeometry& a, const SurfaceGeometry& b) {
-  constexpr int kSamples = 6;
+  constexpr int kSamples = 4;  // 5 x 5 points: nearest-point searches dominate the grading of sweeps
   const ParameterBounds r = a.bounds();
   double worst = 0;
   for (int i = 0; i <= kSamples; ++i)
@@ -162,12 +165,13 @@ MatchResult match_values(const Value& student, const Value& reference, const Tol
             e.vector("start", reversed ? ae : as, bs);
             e.vector("end", reversed ? as : ae, be);
             e.flag("closed", a.is_closed() == b.is_closed());
-            e.add("shape", std::max(curve_one_way(b, a), curve_one_way(a, b)), b.cached_bbox().diagonal());
+            // The shape costs nearest-point searches: only when the rest matches.
+            if (e.score() <= 1.0) e.add("shape", std::max(curve_one_way(b, a), curve_one_way(a, b)), b.cached_bbox().diagonal());
           } else if constexpr (std::is_same_v<T, SurfaceValue>) {
             const auto& a = *s.surface;
             const auto& b = *r.surface;
             e.scalar("area", a.cached_area(), b.cached_area());
-            e.add("shape", std::max(surface_one_way(b, a), surface_one_way(a, b)), b.cached_bbox().diagonal());
+            if (e.score() <= 1.0) e.add("shape", std::max(surface_one_way(b, a), surface_one_way(a, b)), b.cached_bbox().diagonal());
           } else if constexpr (std::is_same_v<T, SolidValue>) {
             e.scalar("volume", s.solid->volume(), r.solid->volume());
             e.scalar("area", s.solid->area(), r.solid->area());

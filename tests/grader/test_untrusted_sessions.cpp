@@ -41,7 +41,7 @@ TEST_F(Untrusted, GarbageTruncatedAndEmptyFilesAreReportedAndTheBatchGoesOn) {
   EXPECT_EQ(results[4].tasks[0].status, TaskStatus::Correct);
 }
 
-TEST_F(Untrusted, ATamperedHashIsADivergenceNamingTheRecord) {
+TEST_F(Untrusted, ATamperedFinalHashIsReported) {
   std::string text = test::read_text(good());
   const auto pos = text.rfind("\"hash\":\"");
   ASSERT_NE(pos, std::string::npos);
@@ -49,7 +49,19 @@ TEST_F(Untrusted, ATamperedHashIsADivergenceNamingTheRecord) {
   test::write_text(dir.file("tampered.jsonl"), text);
   const auto r = grade_session(prep, dir.file("tampered.jsonl"));
   EXPECT_FALSE(r.graded);
-  EXPECT_NE(r.error.find("replay diverged at record 6"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("the state after the last command (seq 7) does not have the hash recorded with it"),
+            std::string::npos) << r.error;
+}
+
+TEST_F(Untrusted, AnEditedCommandIsCaughtByTheFinalHash) {
+  std::string text = test::read_text(good());
+  const auto pos = text.find("[1,0,0]");  // Q's position in the given commands
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 7, "[2,0,0]");
+  test::write_text(dir.file("edited.jsonl"), text);
+  const auto r = grade_session(prep, dir.file("edited.jsonl"));
+  EXPECT_FALSE(r.graded);
+  EXPECT_NE(r.error.find("does not have the hash recorded with it"), std::string::npos) << r.error;
 }
 
 TEST_F(Untrusted, ARejectedCommandIsReported) {
@@ -78,11 +90,11 @@ TEST_F(Untrusted, TooManyObjectsCommandsOrWorkStopAtTheSamePlaceEveryTime) {
   EXPECT_FALSE(r.graded);
   EXPECT_NE(r.error.find("206 commands, more than the grader's bound of 50"), std::string::npos) << r.error;
   limits = {};
-  limits.max_work = 5000;
+  limits.max_work = 300;
   r = grade_session(prep, path, limits);
   const auto again = grade_session(prep, path, limits);
   EXPECT_FALSE(r.graded);
-  EXPECT_NE(r.error.find("5000 work units"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("300 work units"), std::string::npos) << r.error;
   EXPECT_EQ(r.work, again.work);  // counted, not timed: the same cut every run
   EXPECT_EQ(r.commands, again.commands);
   limits = {};

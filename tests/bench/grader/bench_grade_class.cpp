@@ -63,7 +63,7 @@ void BM_GradeClass_HelicalSweep(benchmark::State& state) { grade_class(state, "h
 
 BENCHMARK(BM_GradeClass_Curvature)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_GradeClass_TwoCylinders)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-BENCHMARK(BM_GradeClass_HelicalSweep)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_GradeClass_HelicalSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace
 

@@ -18,8 +18,8 @@ namespace c3d::grader {
 
 /// Bounds on an untrusted session. Work units are counted, not time, so the
 /// same session is cut at the same place on every machine: one per command,
-/// plus one per object it recomputes, plus one per live object for each
-/// state hash the replay verifies, plus the recomputations of trials.
+/// plus one per object it recomputes, plus one per live object for the final
+/// state hash, plus the recomputations of trials and drag states.
 struct GradeLimits {
   std::size_t max_records = 2'000'000;
   std::size_t max_commands = 50'000;
