@@ -18,7 +18,7 @@ namespace {
 struct SynthArgs {
   std::string session, rig, calib, output, follow;
   double fps = 30;
-  std::vector<double> eye{0.02, -0.74, 0.48}, target{-0.16, -0.24, 0.06};
+  std::vector<double> eye{-0.04, -0.66, 0.5}, target{-0.15, -0.21, 0.06};  // the closed loop's table camera
   bool painter = false;
 };
 

@@ -18,6 +18,7 @@
 #include "c3d/ar_runtime/calibration.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/session_jsonl.h"
+#include "c3d/sim/synth/synthesize.h"
 
 namespace c3d::ar {
 namespace {
@@ -143,6 +144,28 @@ TEST(ArCli, CameraFramesSavedBesideTheJournalRunAgainAsAVideo) {
   ASSERT_EQ(b.code, 0) << b.out;
   EXPECT_NE(b.out.find("frames 10 (board tracked in 10)"), std::string::npos) << b.out;
   EXPECT_GT(fs::file_size(dir / "overlay.avi"), 1000u);
+}
+
+TEST(ArCli, SynthVideoOfASynthesizedSessionIsTrackedByRun) {
+  ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
+  TempDir dir;
+  std::istringstream text(R"({"op": "point", "id": "A", "at": [0.0, 0.02, 0.08]})");
+  sim::synth::SynthOptions so;
+  so.rate = 30;
+  sim::synth::synthesize_to_file(sim::synth::parse_script(text, "one_point"), so, dir / "s.sqlite");
+  const std::string rig = std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json";
+  const std::string cam = std::string(C3D_SOURCE_DIR) + "/recordings/ar/synthetic_1280x720.yml";
+  const ToolRun v = run(kTool + " synth-video " + (dir / "s.sqlite") + " --rig " + rig + " --calib " + cam + " -o " +
+                        (dir / "video") + " --fps 5 --painter");
+  ASSERT_EQ(v.code, 0) << v.out;
+  const ToolRun r = run(kTool + " run --images " + (dir / "video") + " --fps 5 --static-camera --calib " + cam +
+                        " --rig " + rig);
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Every frame shows the board.
+  const auto frames = r.out.substr(r.out.find("frames ") + 7);
+  const int n = std::stoi(frames);
+  EXPECT_GT(n, 10);
+  EXPECT_NE(r.out.find("(board tracked in " + std::to_string(n) + ")"), std::string::npos) << r.out;
 }
 
 TEST(ArCli, ErrorsNameTheProblemAndUsageErrorsExit2) {
