@@ -4,6 +4,8 @@
 // frames where the layer shows them), one frame of every recorded session.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +39,10 @@ fs::path fresh_dir(const std::string& name) {
 /// Runs c3d-sim with the display variables removed (headless) and `env`
 /// set; its messages are shown when it fails.
 int run_sim_with_env(const std::string& env, const std::string& args) {
-  const fs::path log = fs::path(C3D_BINARY_DIR) / "render_test_out" / "c3d-sim.log";
+  // One log per call and process: ctest may run the tests of this file in parallel.
+  static int calls = 0;
+  const fs::path log = fs::path(C3D_BINARY_DIR) / "render_test_out" /
+                       ("c3d-sim-" + std::to_string(getpid()) + "-" + std::to_string(++calls) + ".log");
   const std::string cmd = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + env + " " + C3D_SIM_BINARY +
                           " replay " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
@@ -46,6 +51,7 @@ int run_sim_with_env(const std::string& env, const std::string& args) {
     std::ifstream in(log);
     std::cout << "c3d-sim " << args << " -> " << code << ": " << in.rdbuf() << "\n";
   }
+  fs::remove(log);
   return code;
 }
 int run_sim(const std::string& args) { return run_sim_with_env("", args); }

@@ -34,13 +34,18 @@ void frame(Image& im, const PixelRect& r, const Color& c, float w) {
 }
 
 /// Text shortened with "…" to fit `width` pixels.
+std::string with_ellipsis(std::string text) {
+  text.append("…");
+  return text;
+}
+
 std::string fit(FontRasterizer& font, std::string text, float size, float width) {
   if (font.measure(text, size) <= width) return text;
-  while (!text.empty() && font.measure(text + "…", size) > width) {
+  while (!text.empty() && font.measure(with_ellipsis(text), size) > width) {
     text.pop_back();
     while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
   }
-  return text + "…";
+  return with_ellipsis(std::move(text));
 }
 
 /// Words wrapped into at most `lines` lines of `width` pixels.
@@ -50,7 +55,9 @@ std::vector<std::string> wrap(FontRasterizer& font, const std::string& text, flo
   std::string line, word;
   auto flush_word = [&] {
     if (word.empty()) return;
-    const std::string candidate = line.empty() ? word : line + " " + word;
+    std::string candidate = line;
+    if (!candidate.empty()) candidate.append(" ");
+    candidate.append(word);
     if (font.measure(candidate, size) <= width || line.empty()) line = candidate;
     else {
       out.push_back(line);
@@ -66,7 +73,7 @@ std::vector<std::string> wrap(FontRasterizer& font, const std::string& text, flo
   if (!line.empty()) out.push_back(line);
   if (static_cast<int>(out.size()) > lines) {
     out.resize(lines);
-    out.back() = fit(font, out.back() + " …", size, width);
+    out.back() = fit(font, with_ellipsis(out.back().append(" ")), size, width);
   }
   for (auto& l : out) l = fit(font, l, size, width);
   return out;
@@ -81,14 +88,27 @@ std::string format_value(double v) {
 }  // namespace
 
 std::string panel_key(const interaction::UserView& v) {
-  std::string k = std::to_string(v.menu_offset) + "|" +
-                  (v.open_menu ? std::to_string(static_cast<int>(*v.open_menu)) : "-") + "|" +
-                  v.hovered + "|" + v.help + "|" + v.status + "|" + (v.status_error ? "e" : "") +
-                  (v.point_mode ? "p" : "") + "|" + std::to_string(v.active_layer) + "|" +
-                  std::to_string(v.selection.size());
-  for (auto h : v.hidden_layers) k += "," + std::to_string(h);
-  for (const auto& [f, val] : v.slider_values) k += "|" + f + "=" + format_value(val);
-  k += "|" + v.color;
+  // Appended piece by piece: "|" + std::string trips GCC 12's false -Wrestrict (PR 105651).
+  std::string k;
+  auto add = [&k](const std::string& piece) {
+    k += piece;
+    k += '|';
+  };
+  add(std::to_string(v.menu_offset));
+  add(v.open_menu ? std::to_string(static_cast<int>(*v.open_menu)) : std::string("-"));
+  add(v.hovered);
+  add(v.help);
+  add(v.status);
+  add(v.status_error ? "e" : "");
+  add(v.point_mode ? "p" : "");
+  add(std::to_string(v.active_layer));
+  add(std::to_string(v.selection.size()));
+  for (auto h : v.hidden_layers) add(std::to_string(h));
+  for (const auto& [f, val] : v.slider_values) {
+    add(f);
+    add(format_value(val));
+  }
+  add(v.color);
   return k;
 }
 
@@ -140,7 +160,7 @@ Image render_pip_panel(const interaction::UserView& view, const interaction::Pip
       auto it = view.slider_values.find(wd.slider->field);
       const double value = it != view.slider_values.end() ? it->second
                                                           : wd.slider->value(wd.slider->initial_step);
-      label += " = " + format_value(value) + " " + wd.slider->unit;
+      label.append(" = ").append(format_value(value)).append(" ").append(wd.slider->unit);
       // The slider's position.
       const double t = (wd.slider->step_of(value) - wd.slider->min_step) /
                        std::max(1.0, double(wd.slider->max_step - wd.slider->min_step));
@@ -159,7 +179,8 @@ Image render_pip_panel(const interaction::UserView& view, const interaction::Pip
   fill_rect(im, st.x0 + 8, st.y0 + 4, st.x1 - 8, st.y1 - 8,
             view.status_error ? Color{0.45f, 0.10f, 0.10f, 1} : Color{0.08f, 0.08f, 0.10f, 1});
   std::string status = view.status;
-  std::string layer = "layer " + std::to_string(view.active_layer);
+  std::string layer("layer ");
+  layer.append(std::to_string(view.active_layer));
   const float lw = font.measure(layer, 20);
   font.draw(im, st.x0 + 20, 0.5f * (st.y0 + st.y1) + 8,
             fit(font, status, 22, st.x1 - st.x0 - lw - 60), 22, {0.95f, 0.95f, 0.95f, 1});
