@@ -196,5 +196,19 @@ TEST(ArCli, WindowPathUnderXvfb) {
   EXPECT_NE(r.out.find("frames 4"), std::string::npos) << r.out;
 }
 
+TEST(ArCli, DesktopModeOpensItsWindowUnderXvfbAndNeedsShow) {
+  ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  TempDir dir;
+  const ToolRun no_window = run(kTool + " run --desktop");
+  EXPECT_EQ(no_window.code, 1);
+  EXPECT_NE(no_window.out.find("--show"), std::string::npos) << no_window.out;
+  const ToolRun r = run("xvfb-run -a " + kTool + " run --desktop --show --max-frames 3 --record " + (dir / "d.sqlite"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("frames 3"), std::string::npos) << r.out;
+  const auto reader = journal::open_journal_reader(dir / "d.sqlite");
+  EXPECT_EQ(reader->header().fields["desktop"], true);
+}
+
 }  // namespace
 }  // namespace c3d::ar
