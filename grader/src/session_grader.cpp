@@ -142,9 +142,18 @@ class SessionGrader {
       sample_sink = [&](const journal::Sample& s) {
         charge(1);
         auto out = layer->feed(s);
+        if (out.commands.empty()) return;
+        // The layer names what it creates (obj1, ...): the k creating commands
+        // of this sample made the last k objects, in order.
+        std::size_t creating = 0;
+        for (const auto& rec : out.commands) creating += !is_editing_op(rec.command.value("op", ""));
+        const auto objects = c_->objects();
+        std::size_t next = objects.size() >= creating ? objects.size() - creating : objects.size();
         for (const auto& rec : out.commands) {
           CommandOutcome outcome;
           if (rec.command.contains("id") && rec.command["id"].is_string()) outcome.id = rec.command["id"].get<std::string>();
+          if (!is_editing_op(rec.command.value("op", "")) && next < objects.size())
+            outcome.id = objects[next++].definition.id;
           on_command(rec, outcome);
         }
       };

@@ -5,6 +5,8 @@
 
 #include "c3d/core/construction.h"
 #include "c3d/core/scene_reader.h"
+#include "c3d/core/journal/journal_open.h"
+#include "c3d/core/journal/session_jsonl.h"
 #include "c3d/grader/place_by_eye.h"
 #include "c3d/grader/selftest.h"
 #include "c3d/grader/value_match.h"
@@ -72,6 +74,38 @@ TEST(PlaceByEye, PrincipalCurvaturesOnABiquadraticPatchMatch) {
   for (const auto& cmd : commands_placing(ref, "x")) placed.apply(cmd);
   const auto m = match_values(*placed.find("x")->evaluation.value, ref, {1e-6, 1e-6});
   EXPECT_TRUE(m.matches) << m.worst_field << " " << m.error;
+}
+
+}  // namespace
+}  // namespace c3d::grader
+
+namespace c3d::grader {
+namespace {
+
+TEST(SamplesOnly, ASessionOfTrackerSamplesIsGradedThroughTheInteractionLayer) {
+  test::TempDir dir;
+  const auto prep = prepare_exercise(load_exercise((test::exercises_dir() / "curvature" / "exercise.json").string()));
+  const auto st = run_selftest(prep, dir.file("st"));
+  ASSERT_TRUE(st.has_performed);
+  // The pen-and-PIP session without its command records: samples and events only.
+  const auto reader = journal::open_journal_reader(dir.file("st/performed.sqlite"));
+  std::ofstream out(dir.file("samples.jsonl"));
+  out << journal::session_header_line(reader->header()) << "\n";
+  std::size_t samples = 0;
+  reader->for_each(0, [&](std::size_t, const journal::Record& r) {
+    if (std::holds_alternative<journal::CommandRecord>(r)) return true;
+    samples += std::holds_alternative<journal::Sample>(r);
+    out << journal::session_record_line(r) << "\n";
+    return true;
+  });
+  out.close();
+  ASSERT_GT(samples, 1000u);
+  const auto r = grade_session(prep, dir.file("samples.jsonl"));
+  ASSERT_TRUE(r.graded) << r.error;
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("tracker samples only"), std::string::npos);
+  EXPECT_EQ(r.commands, st.performed.commands);
+  for (const auto& t : r.tasks) EXPECT_EQ(t.status, TaskStatus::Correct) << t.name << ": " << t.note;
 }
 
 }  // namespace
