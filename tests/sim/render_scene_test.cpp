@@ -178,6 +178,43 @@ TEST(RenderScene, FramingShowsTheWholeConstruction) {
   }
 }
 
+TEST(RenderScene, UsersObjectsPensAndHmdsInTheirColoursAndTheViewersHmdLeftOut) {
+  Construction c;
+  test::run_scene(c, R"({"op": "point", "id": "A", "at": [0, 0, 0], "user": 0}
+{"op": "point", "id": "B", "at": [0.2, 0, 0], "user": 1}
+{"op": "point", "id": "G", "at": [0.4, 0, 0], "user": 2, "color": "#00ff00"}
+)");
+  DisplayState d;
+  for (int64_t u : {0, 1}) {
+    interaction::UserView v;
+    v.user = u;
+    v.color = u == 0 ? "#d62728" : "#1f77b4";
+    interaction::Pose p;
+    p.position = Vec3(0.3 * u, -0.5, 0.3);
+    v.pen = p;
+    v.viewpoint = interaction::Pose{Vec3(0.3 * u, -0.9, 0.4), Eigen::Quaterniond::Identity()};
+    d.users.push_back(v);
+  }
+  d.viewer = 0;
+  ConstructionSceneBuilder b;
+  const Scene s = b.build(c, d);
+  auto count = [&](const char* hex) {
+    const Color want = Color::from_hex(hex);
+    std::size_t n = 0;
+    for (const auto& m : s.meshes) n += m.color == want;
+    return n;
+  };
+  // Red: A, pen 0 (user 0's HMD is the viewer's: not drawn); blue: B, pen 1, HMD 1; green: G's own colour.
+  EXPECT_EQ(count("#d62728"), 2u);
+  EXPECT_EQ(count("#1f77b4"), 3u);
+  EXPECT_EQ(count("#00ff00"), 1u);
+  d.viewer.reset();  // an observer sees both HMDs
+  const Scene o = b.build(c, d);
+  std::size_t red = 0;
+  for (const auto& m : o.meshes) red += m.color == Color::from_hex("#d62728");
+  EXPECT_EQ(red, 3u);
+}
+
 TEST(RenderScene, PipCameraSeesTheWholePanelUprightAndHmdCameraLooksAlongMinusZ) {
   interaction::Pose pip;
   pip.position = Vec3(0.2, -0.4, 0.3);
