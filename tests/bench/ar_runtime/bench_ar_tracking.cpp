@@ -107,7 +107,7 @@ void BM_EndToEnd640(benchmark::State& state) {
 
 BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
-// Argument: the overlay's MSAA samples (4 is the default).
+// Argument: the overlay's MSAA samples (1, the runtime's default, or 4).
 BENCHMARK(BM_EndToEnd640)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
