@@ -47,7 +47,9 @@ namespace {
 bool samples_reproduce_first_command(const journal::JournalReader& reader,
                                      const interaction::InteractionOptions& options) {
   Construction scratch;
-  interaction::InteractionLayer layer(scratch, options);
+  interaction::InteractionOptions io = options;
+  io.record_hashes = false;  // only the commands are compared
+  interaction::InteractionLayer layer(scratch, io);
   std::optional<std::string> issued;
   bool answer = false;
   try {
@@ -103,8 +105,13 @@ struct SessionPlayer::Impl {
 
   Impl(const journal::JournalReader& r, PlayerOptions o, UiSource source)
       : reader(r), options(std::move(o)), ui(source) {
-    if (ui == UiSource::Layer)
-      layer = std::make_unique<interaction::InteractionLayer>(shadow, options.interaction);
+    if (ui == UiSource::Layer) {
+      // The shadow's state hashes are never compared (the journal's commands
+      // are verified on the drawn construction): skip computing them.
+      interaction::InteractionOptions io = options.interaction;
+      io.record_hashes = false;
+      layer = std::make_unique<interaction::InteractionLayer>(shadow, io);
+    }
     journal::ReplayOptions ro;
     ro.verify = options.verify;
     replayer = std::make_unique<journal::Replayer>(

@@ -11,12 +11,16 @@
 //
 // Typical use (the grader's picture of a construction, the AR overlay):
 //   auto r = c3d::sim::render::make_renderer(Backend::OSMesa);
-//   ConstructionSceneBuilder builder;                        // construction_scene.h
-//   Scene scene = builder.build(construction, display);      // display.highlight = {"k"}
+//   ConstructionSceneBuilder builder;                        // construction_scene.h; keep it (mesh cache)
+//   DisplayState display;
+//   display.options = display_options_for(construction_bounds(construction));  // sizes for the scene
+//   display.highlight = {"k"};                                // white wireframe overlay on k
+//   Scene scene = builder.build(construction, display);
 //   Camera cam = frame_construction(construction, Intrinsics::from_vertical_fov(45, 800, 600));
 //   write_png(r->render(scene, View::single(cam)), "k.png");
 // AR: cam = Camera{intrinsics (fx, fy, cx, cy, w, h), rotation, translation (world -> camera)};
-// scene.background = camera frame; scene.quads = AprilTag boards.
+// scene.background = camera frame (opencv_image.h converts cv::Mat); scene.quads = AprilTag
+// boards (TexturedQuad, nearest filtering); display.options.grid = false for an overlay.
 #include <cstdint>
 #include <memory>
 #include <string>
