@@ -32,32 +32,42 @@ gtest_discover_tests(c3d_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long 
 add_subdirectory(fuzz)  # the journal readers' fuzz targets (ctest -L long)
 
 # One test program per module (tests/<dir>/<prefix>*.cpp), so each builds and
-# fails on its own. A suite exists once its first test file does.
+# fails on its own. A suite exists once its first test file does. TOOLS are the
+# executables its tests run: built with it, their paths as C3D_<TOOL>_BINARY.
 function(c3d_add_module_tests target pattern)
+  cmake_parse_arguments(ARG "" "" "LIBS;TOOLS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${pattern})
   if(NOT sources)
     return()
   endif()
   c3d_add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
   target_compile_definitions(${target} PRIVATE
     C3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}" C3D_BINARY="$<TARGET_FILE:c3d>"
     C3D_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${target} c3d)
+  foreach(tool IN LISTS ARG_TOOLS)
+    if(TARGET ${tool})
+      add_dependencies(${target} ${tool})
+      string(REGEX REPLACE "^c3d-" "" stem ${tool})
+      string(TOUPPER ${stem} stem)
+      target_compile_definitions(${target} PRIVATE C3D_${stem}_BINARY="$<TARGET_FILE:${tool}>")
+    endif()
+  endforeach()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 if(TARGET c3d_sim_synth)
-  c3d_add_module_tests(c3d_synth_tests sim/synth_*.cpp c3d::sim_synth)
+  c3d_add_module_tests(c3d_synth_tests sim/synth_*.cpp LIBS c3d::sim_synth TOOLS c3d-sim)
 endif()
 if(TARGET c3d_sim_render)
-  c3d_add_module_tests(c3d_render_tests sim/render_*.cpp c3d::sim_render)
+  c3d_add_module_tests(c3d_render_tests sim/render_*.cpp LIBS c3d::sim_render)
 endif()
 if(TARGET c3d_grader)
-  c3d_add_module_tests(c3d_grader_tests grader/*.cpp c3d::grader)
+  c3d_add_module_tests(c3d_grader_tests grader/*.cpp LIBS c3d::grader)
 endif()
 if(TARGET c3d_ar_runtime)
-  c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp c3d::ar_runtime)
+  c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp LIBS c3d::ar_runtime)
 endif()
 
 if(C3D_BUILD_BENCHMARKS)

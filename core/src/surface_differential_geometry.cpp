@@ -14,6 +14,10 @@ namespace {
 constexpr double kSingularTolerance = 1e-12;      // sine of the angle between x_u and x_v
 constexpr double kRelativeZeroCurvature = 1e-9;   // relative to |k1| + |k2|
 constexpr double kScaleZeroCurvature = 1e-12;     // relative to kscale (see the header)
+// The kscale term never makes a curvature above this (1/m: a radius of 1000 km)
+// "zero": near a pole of the parametrization kscale grows without bound while
+// the curvatures themselves stay exact.
+constexpr double kFlatCurvature = 1e-6;
 constexpr double kTangentTolerance = 1e-7;        // |direction . N| / |direction|
 
 // The shape operator in the orthonormal tangent basis (e1, e2) of the header.
@@ -67,7 +71,7 @@ ShapeOperator compute_shape_operator(const SurfaceJet& j) {
 
 double zero_tolerance(double k1, double k2, double kscale) {
   return std::max(kRelativeZeroCurvature * (std::abs(k1) + std::abs(k2)),
-                  kScaleZeroCurvature * kscale);
+                  std::min(kScaleZeroCurvature * kscale, kFlatCurvature));
 }
 
 PrincipalCurvatures principal_of(const ShapeOperator& s) {

@@ -179,6 +179,21 @@ TEST(SurfaceDifferentialGeometry, SphereIsUmbilicWithCurvatureOneOverRadius) {
   }
 }
 
+// Regression: a sphere within rounding of its parametrization's pole (x_u tiny
+// but not zero) was classified "planar" because the chart's blown-up second
+// derivatives swamped the zero tolerance.
+TEST(SurfaceDifferentialGeometry, SphereNearItsPoleIsStillUmbilic) {
+  const double r = 0.3;
+  const double half_pi = std::numbers::pi / 2;
+  for (double v : {half_pi, half_pi - 1e-15, half_pi - 1e-12, -half_pi}) {
+    const SurfaceJet j = sphere(r).jet(0.7, v);
+    const PrincipalCurvatures pc = compute_principal_curvatures(j);
+    EXPECT_EQ(pc.classification, "umbilic") << "v = " << v;
+    EXPECT_NEAR(pc.k1, -1 / r, 1e-9) << "v = " << v;
+    EXPECT_NEAR(pc.k2, -1 / r, 1e-9) << "v = " << v;
+  }
+}
+
 TEST(SurfaceDifferentialGeometry, CylinderIsParabolic) {
   for (double r : {1e-6, 0.5, 1e6}) {
     const SurfaceJet j = cylinder(r).jet(0.8, 1.5);

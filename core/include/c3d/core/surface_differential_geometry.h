@@ -38,12 +38,14 @@ Vec3 compute_surface_normal(const SurfaceJet& jet);
 ///
 /// classification is one of "planar", "umbilic", "parabolic", "elliptic",
 /// "hyperbolic", decided in that order with the tolerance
-///   zero = max(1e-9 (|k1| + |k2|), 1e-12 kscale),
+///   zero = max(1e-9 (|k1| + |k2|), min(1e-12 kscale, 1e-6 / m)),
 ///   kscale = |x_uu|/|x_u|^2 + |x_uv|/(|x_u| |x_v|) + |x_vv|/|x_v|^2,
 /// where kscale is the size of the second derivatives in curvature units (it
 /// bounds the rounding error of the curvatures, so a plane in any
 /// parametrization counts as planar, and it scales as 1/length like the
-/// curvatures). A curvature counts as 0 when |k| <= zero:
+/// curvatures). kscale grows without bound near a pole of the parametrization
+/// (a sphere's), where the curvatures stay exact; so its term never exceeds
+/// 1e-6 per metre, a radius of 1000 km. A curvature counts as 0 when |k| <= zero:
 ///   planar: both 0; umbilic: k1 - k2 <= zero; parabolic: exactly one is 0;
 ///   else elliptic when gaussian > 0, hyperbolic when gaussian < 0.
 struct PrincipalCurvatures {
