@@ -10,7 +10,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  std::string s = "'";  // (GCC 12 warns falsely about "'" + std::string)
+  s += p.string();
+  s += "'";
+  return s;
+}
 
 fs::path curvature() { return test::exercises_dir() / "curvature"; }
 

@@ -45,7 +45,9 @@ TEST_F(Grading, AnAnswerPlacedByEyeIsStatic) {
   std::vector<std::string> answer;
   for (int i = 0; i < 3; ++i) {
     const Vec3 p = ref.center + ref.radius * (std::cos(2.0 * i) * u + std::sin(2.0 * i) * v);
-    answer.push_back(nlohmann::json({{"op", "point"}, {"id", "K" + std::to_string(i)}, {"at", {p.x(), p.y(), p.z()}}}).dump());
+    std::string id = "K";
+    id += std::to_string(i);  // (GCC 12 warns falsely about "K" + std::to_string(i))
+    answer.push_back(nlohmann::json({{"op", "point"}, {"id", id}, {"at", {p.x(), p.y(), p.z()}}}).dump());
   }
   answer.push_back(R"({"op": "circle", "id": "k", "through": ["K0", "K1", "K2"]})");
   const auto r = grade("bob", answer);
@@ -161,7 +163,7 @@ TEST(GradingTrials, VariedPointsStayWithinTheirDistanceAndGluedPointsOnTheirCurv
   const auto prep = prepare_exercise(parse_exercise(test::helix_exercise_json()));
   const Vec3 q0(1, 0, 0);
   for (const auto& trial : prep.trials) {
-    Vec3 q, p;
+    Vec3 q = Vec3::Zero(), p = Vec3::Zero();
     for (const auto& [id, pos] : trial.positions) {
       if (id == "Q") q = pos;
       if (id == "P") p = pos;

@@ -77,7 +77,11 @@ TEST_F(Untrusted, ARejectedCommandIsReported) {
 TEST_F(Untrusted, TooManyObjectsCommandsOrWorkStopAtTheSamePlaceEveryTime) {
   std::vector<std::string> answer;
   for (int i = 0; i < 200; ++i)
-    answer.push_back(nlohmann::json({{"op", "point"}, {"id", "X" + std::to_string(i)}, {"at", {i * 0.01, 0, 0}}}).dump());
+  {
+    std::string id = "X";
+    id += std::to_string(i);  // (GCC 12 warns falsely about "X" + std::to_string(i))
+    answer.push_back(nlohmann::json({{"op", "point"}, {"id", id}, {"at", {i * 0.01, 0, 0}}}).dump());
+  }
   const std::string path = test::make_session(dir, prep.exercise, "many", answer);
   GradeLimits limits;
   limits.max_objects = 100;
@@ -112,7 +116,7 @@ TEST_F(Untrusted, AMissingFileIsAUsageErrorOfTheBatch) {
 TEST_F(Untrusted, ParallelGradingGivesTheSameResultsInTheSameOrder) {
   std::vector<std::string> sessions;
   for (int i = 0; i < 6; ++i)
-    sessions.push_back(test::make_session(dir, prep.exercise, "s" + std::to_string(i),
+    sessions.push_back(test::make_session(dir, prep.exercise, std::string(1, static_cast<char>('a' + i)),
                                           {i % 2 ? R"({"op": "curvature_circle", "id": "k", "curve": "h", "point": "P"})"
                                                  : R"({"op": "tangent", "id": "t", "curve": "h", "point": "P"})"}));
   BatchOptions one, two;
