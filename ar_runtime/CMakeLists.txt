@@ -18,12 +18,3 @@ if(C3D_AR_SOURCES)
     target_link_libraries(c3d-ar PRIVATE c3d::ar_runtime CLI11::CLI11)
   endif()
 endif()
-
-# The command-line tests run c3d-ar: once every directory is configured, make
-# the AR test program depend on it (the test target is made in tests/).
-function(c3d_ar_tests_need_tool)
-  if(TARGET c3d_ar_tests AND TARGET c3d-ar)
-    add_dependencies(c3d_ar_tests c3d-ar)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL c3d_ar_tests_need_tool)

@@ -9,13 +9,3 @@ target_compile_definitions(c3d_sim_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(c3d_sim_render PUBLIC c3d::core PRIVATE PkgConfig::OSMESA Freetype::Freetype ${OpenCV_LIBS})
 target_include_directories(c3d_sim_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(c3d_sim INTERFACE c3d::sim_render)
-
-# The render tests run c3d-sim: build it with them. Deferred to the end of the
-# top-level directory, where tests/ has defined c3d_render_tests.
-function(c3d_render_tests_need_c3d_sim)
-  if(TARGET c3d_render_tests AND TARGET c3d-sim)
-    add_dependencies(c3d_render_tests c3d-sim)
-    target_compile_definitions(c3d_render_tests PRIVATE C3D_SIM_BINARY="$<TARGET_FILE:c3d-sim>")
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL c3d_render_tests_need_c3d_sim)

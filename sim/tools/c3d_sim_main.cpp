@@ -12,12 +12,8 @@ int main(int argc, char** argv) {
     c3d::sim::tools::Runner r = adder(app);
     runners[app.get_subcommands({}).at(before)] = std::move(r);
   };
-#ifdef C3D_SIM_HAS_SYNTH_COMMAND
   add(c3d::sim::tools::add_synth_command);
-#endif
-#ifdef C3D_SIM_HAS_REPLAY_COMMAND
   add(c3d::sim::tools::add_replay_command);
-#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
