@@ -22,6 +22,7 @@ build/bin/c3d-sim replay recordings/sessions/synth/curvature_circle_helix.sqlite
   --view hmd0 --fps 10 --size 640x360 --video "$out/render/helix.mp4" \
   --contact-sheet "$out/render/contact_sheet.png"
 for exercise in recordings/exercises/*/; do
+  exercise=${exercise%/}
   name=$(basename "$exercise")
   echo "== grade $name"
   build/bin/c3d-grade "$exercise/exercise.json" "$exercise/sessions" --db "$out/gradebook.sqlite" \
