@@ -19,7 +19,19 @@ struct Correspondences {
   std::vector<const TagDetection*> detections;
 };
 
-Correspondences match(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections) {
+// A tag that crosses the image border is detected on its clipped blob: the
+// detector extrapolates the missing corner, biased by pixels (the closed
+// loop's worst frame had a corner 32 px below the image and 2.7 px RMS at
+// the true pose). Such a tag is no evidence.
+bool inside(const TagDetection& d, const CameraModel& camera, double margin) {
+  for (const auto& p : d.corners)
+    if (p.x < margin || p.y < margin || p.x > camera.width - 1 - margin || p.y > camera.height - 1 - margin)
+      return false;
+  return true;
+}
+
+Correspondences match(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
+                      const CameraModel& camera, double margin) {
   std::map<int, int> count;
   for (const auto& d : detections) ++count[d.id];
   Correspondences c;
@@ -27,6 +39,7 @@ Correspondences match(const std::vector<RigTag>& tags, const std::vector<TagDete
     if (count[t.id] != 1) continue;
     for (const auto& d : detections) {
       if (d.id != t.id) continue;
+      if (!inside(d, camera, margin)) continue;
       const auto corners = t.corners();
       for (int k = 0; k < 4; ++k) {
         c.object.emplace_back(corners[k].x(), corners[k].y(), corners[k].z());
@@ -75,7 +88,7 @@ double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::
 
 double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
                         const CameraModel& camera, const Eigen::Isometry3d& camera_from_rig) {
-  const Correspondences c = match(tags, detections);
+  const Correspondences c = match(tags, detections, camera, -std::numeric_limits<double>::infinity());
   if (c.object.empty()) return std::numeric_limits<double>::infinity();
   return rms_of(c, camera, camera_from_rig);
 }
@@ -83,7 +96,7 @@ double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDe
 std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
                                          const std::vector<TagDetection>& detections,
                                          const CameraModel& camera, const RigPoseOptions& options) {
-  const Correspondences c = match(tags, detections);
+  Correspondences c = match(tags, detections, camera, options.border_margin_px);
   if (c.ids.empty()) return std::nullopt;
   const cv::Mat K(camera.camera_matrix());
   const cv::Mat dist = camera.distortion_mat();

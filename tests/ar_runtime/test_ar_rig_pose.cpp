@@ -66,6 +66,26 @@ TEST(ArRigPose, BoardCutByTheImageEdgeStillGivesThePose) {
   EXPECT_LT((got.translation() - world_from_camera.translation()).norm(), 0.004);
 }
 
+TEST(ArRigPose, ATagWithACornerOutsideTheImageIsNotUsed) {
+  Views v;
+  const auto world_from_camera = look_at({0.1, -0.35, 0.35}, {0, 0, 0});
+  auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  // What the detector reports for a tag cut by the border: a corner
+  // extrapolated beyond the image, off by pixels.
+  for (auto& d : ds)
+    if (d.id == 0) d.corners[2] = cv::Point2d(d.corners[2].x + 3, v.cam.height + 4.0);
+  const auto p = estimate_rig_pose(v.rig.world, ds, v.cam);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->tags, (std::vector<int>{1, 2, 3}));
+  const Eigen::Isometry3d got = p->camera_from_rig.inverse();
+  EXPECT_LT((got.translation() - world_from_camera.translation()).norm(), 0.001);
+  // Without the border check the bad corner spoils the whole board's fit
+  // (here beyond max_rms_px: no pose at all).
+  RigPoseOptions o;
+  o.border_margin_px = -1e9;
+  EXPECT_FALSE(estimate_rig_pose(v.rig.world, ds, v.cam, o).has_value());
+}
+
 TEST(ArRigPose, PenTipAndPipInTheWorldFrame) {
   Views v;
   TrackerOptions o;

@@ -19,6 +19,9 @@ struct RigPoseOptions {
   /// A pose whose RMS reprojection error (pixels) is larger is rejected.
   double max_rms_px = 2.0;
   bool refine = true;
+  /// A tag with a corner closer than this to the image border (or outside
+  /// it) is not used: it is cut by the border and its corners are biased.
+  double border_margin_px = 2.0;
 };
 
 struct RigPose {
@@ -27,9 +30,10 @@ struct RigPose {
   double rms_px = 0;       // RMS reprojection error over their corners
 };
 
-/// nullopt when none of `tags` is in `detections` or the best pose's error
-/// exceeds options.max_rms_px. A tag id detected more than once is not used
-/// (an ambiguity a rig must not have).
+/// nullopt when none of `tags` is usable in `detections` (see
+/// border_margin_px) or the best pose's error exceeds options.max_rms_px.
+/// A tag id detected more than once is not used (an ambiguity a rig must
+/// not have).
 std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
                                          const std::vector<TagDetection>& detections,
                                          const CameraModel& camera, const RigPoseOptions& options = {});
