@@ -158,14 +158,7 @@ RunSummary run_desktop(const RunOptions& options, Construction& construction, co
   RunSummary summary;
   while (options.max_frames < 0 || summary.frames < options.max_frames) {
     const auto hmd = session.layer().view(0).viewpoint.value_or(interaction::DesktopRig::home_hmd());
-    sim::render::Intrinsics in;
-    in.fx = view.fx;
-    in.fy = view.fy;
-    in.cx = view.cx;
-    in.cy = view.cy;
-    in.width = view.width;
-    in.height = view.height;
-    const auto cam = sim::render::Camera::from_device_pose(hmd.position, hmd.rotation, in);
+    const auto cam = sim::render::Camera::from_device_pose(hmd.position, hmd.rotation, render_intrinsics(view));
     const cv::Mat image = overlay.render(cam, construction, session.layer());
     cv::imshow(window.name, image);
     ++summary.frames;

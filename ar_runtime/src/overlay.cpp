@@ -7,14 +7,20 @@
 
 namespace c3d::ar {
 
+sim::render::Intrinsics render_intrinsics(const CameraModel& camera) {
+  sim::render::Intrinsics in;
+  in.fx = camera.fx;
+  in.fy = camera.fy;
+  in.cx = camera.cx;
+  in.cy = camera.cy;
+  in.width = camera.width;
+  in.height = camera.height;
+  return in;
+}
+
 sim::render::Camera render_camera(const CameraModel& camera, const Eigen::Isometry3d& world_from_camera) {
   sim::render::Camera c;
-  c.intrinsics.fx = camera.fx;
-  c.intrinsics.fy = camera.fy;
-  c.intrinsics.cx = camera.cx;
-  c.intrinsics.cy = camera.cy;
-  c.intrinsics.width = camera.width;
-  c.intrinsics.height = camera.height;
+  c.intrinsics = render_intrinsics(camera);
   const Eigen::Isometry3d camera_from_world = world_from_camera.inverse();
   c.rotation = camera_from_world.linear();
   c.translation = camera_from_world.translation();

@@ -29,6 +29,8 @@ struct OverlayOptions {
 
 /// The renderer's camera for an OpenCV camera pose (x right, y down, z forward).
 sim::render::Camera render_camera(const CameraModel& camera, const Eigen::Isometry3d& world_from_camera);
+/// The renderer's pinhole intrinsics of a calibrated camera (distortion is removed before drawing).
+sim::render::Intrinsics render_intrinsics(const CameraModel& camera);
 
 class Overlay {
  public:
