@@ -7,6 +7,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "c3d/ar_runtime/weighted_pose_refinement.h"
+
 namespace c3d::ar {
 
 namespace {
@@ -128,13 +130,14 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
   if (options.refine) {
     cv::Mat rvec, tvec;
     to_rvec_tvec(best, rvec, tvec);
-    cv::solvePnPRefineLM(c.object, c.image, K, dist, rvec, tvec,
-                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-10));
-    const Eigen::Isometry3d refined = to_isometry(rvec, tvec);
-    const double rms = rms_of(c, camera, refined);
-    if (rms <= best_rms) {
-      best = refined;
-      best_rms = rms;
+    WeightedCorners wc;
+    wc.object = c.object;
+    wc.image = c.image;
+    for (const TagDetection* d : c.detections)
+      for (const auto& w : corner_information(d->corners)) wc.information.push_back(w);
+    if (refine_pose_weighted(wc, camera.camera_matrix(), dist, rvec, tvec)) {
+      best = to_isometry(rvec, tvec);
+      best_rms = rms_of(c, camera, best);
     }
   }
   if (best_rms > options.max_rms_px) return std::nullopt;
