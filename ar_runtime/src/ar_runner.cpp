@@ -185,9 +185,10 @@ RunSummary run_desktop(const RunOptions& options, Construction& construction, co
 
 void print_summary(std::ostream& out, const RunSummary& s) {
   out << "frames " << s.frames << " (board tracked in " << s.tracked_frames << ")\n"
-      << "commands " << s.commands << "\n"
-      << "latency mean " << s.mean_latency_ms << " ms, max " << s.max_latency_ms << " ms\n"
-      << "hash " << s.final_hash << "\n";
+      << "commands " << s.commands << "\n";
+  if (s.timed) out << "latency mean " << s.mean_latency_ms << " ms, max " << s.max_latency_ms << " ms\n";
+  else out << "latency not measured (re-tracked from a journal)\n";
+  out << "hash " << s.final_hash << "\n";
 }
 
 }  // namespace c3d::ar

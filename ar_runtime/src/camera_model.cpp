@@ -64,6 +64,32 @@ std::string where(const std::string& path) { return "camera file " + path + ": "
 
 }  // namespace
 
+CameraModel camera_from_json(const nlohmann::ordered_json& j, const std::string& source) {
+  auto bad = [&](const std::string& what) { return ArError(source + ": camera " + what); };
+  if (!j.is_object()) throw bad("is not an object");
+  for (const char* k : {"image_width", "image_height"})
+    if (!j.contains(k) || !j[k].is_number_integer() || j[k].get<int64_t>() <= 0 || j[k].get<int64_t>() > 100000)
+      throw bad(std::string("needs a positive integer ") + k);
+  const auto& k = j.contains("camera_matrix") ? j["camera_matrix"] : nlohmann::ordered_json();
+  const auto& d = j.contains("distortion_coefficients") ? j["distortion_coefficients"] : nlohmann::ordered_json();
+  auto numbers = [](const nlohmann::ordered_json& a, std::size_t n) {
+    if (!a.is_array() || a.size() != n) return false;
+    for (const auto& v : a)
+      if (!v.is_number() || !std::isfinite(v.get<double>())) return false;
+    return true;
+  };
+  if (!numbers(k, 9)) throw bad("needs camera_matrix as 9 finite numbers");
+  if (!numbers(d, 5)) throw bad("needs distortion_coefficients as 5 finite numbers");
+  CameraModel c = CameraModel::pinhole(j["image_width"].get<int>(), j["image_height"].get<int>(), k[0].get<double>(),
+                                       k[4].get<double>(), k[2].get<double>(), k[5].get<double>());
+  if (!(c.fx > 0 && c.fy > 0) || k[1] != 0 || k[3] != 0 || k[6] != 0 || k[7] != 0 || k[8] != 1)
+    throw bad("camera_matrix must be [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0");
+  for (int i = 0; i < 5; ++i) c.distortion[i] = d[i].get<double>();
+  if (j.contains("avg_reprojection_error") && j["avg_reprojection_error"].is_number())
+    c.avg_reprojection_error = j["avg_reprojection_error"].get<double>();
+  return c;
+}
+
 CameraModel read_camera_file(const std::string& path) {
   cv::FileStorage fs;
   try {

@@ -8,6 +8,8 @@ namespace c3d::ar::tools {
 void add_calibrate_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_synth_video_command(CLI::App& app);
+void add_retrack_command(CLI::App& app);
+void add_print_rig_command(CLI::App& app);
 /// The exit code of the subcommand that ran.
 int exit_code();
 void set_exit_code(int code);

@@ -40,6 +40,7 @@ struct RunSummary {
   std::string final_hash;
   double mean_latency_ms = 0, max_latency_ms = 0;
   int64_t tracked_frames = 0;  // frames in which the world board was tracked
+  bool timed = true;           // false: nothing was timed (a re-track from a journal)
 };
 
 /// Runs frames from `source`. Throws ArError (or a journal or render error)

@@ -33,6 +33,9 @@ struct CameraModel {
   nlohmann::ordered_json to_json() const;
 };
 
+/// The header form (CameraModel::to_json) read back, as a journal's header
+/// holds it; throws ArError naming `source` and the bad entry.
+CameraModel camera_from_json(const nlohmann::ordered_json& j, const std::string& source);
 /// Reads a camera file; throws ArError naming the file and the missing or bad entry.
 CameraModel read_camera_file(const std::string& path);
 /// Writes one (with avg_reprojection_error if present); throws ArError if it cannot.

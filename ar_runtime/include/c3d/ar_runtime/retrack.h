@@ -1,0 +1,40 @@
+#pragma once
+// Re-tracking an old AR session (`c3d-ar retrack`): its journaled ar_frame
+// detections run again through the current tracker, with the rig and camera
+// of its header or newer ones (a corrected tip offset, a better calibration),
+// into a new journal that can itself be re-tracked, replayed and graded.
+// The window's pen button comes from the old pen0 samples
+// (window_button_recovery.h). Nothing is timed: no ar_latency records.
+#include <optional>
+#include <string>
+
+#include "c3d/ar_runtime/ar_runner.h"
+#include "c3d/ar_runtime/ar_session.h"
+#include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/rig.h"
+#include "c3d/ar_runtime/rig_tracker.h"
+#include "c3d/core/construction.h"
+
+namespace c3d::ar {
+
+struct RetrackOptions {
+  std::optional<Rig> rig;             // instead of the old header's
+  std::optional<CameraModel> camera;  // instead of the old header's
+  TrackerOptions tracker;
+  ArSessionOptions session;
+};
+
+/// The header field that says where a journal was re-tracked from:
+/// {"from": OLD (as given), "from_final_hash": the old journal's last
+/// recorded state hash (null without commands), "static_camera", "filter"}.
+inline constexpr const char* kRetrackHeaderKey = "retrack";
+
+/// Re-tracks `old_path` into the new journal `new_path` (never overwritten),
+/// building the construction in `construction`. Throws ArError naming the
+/// file (and the record index) for a missing file, a journal not written by
+/// c3d-ar or without ar_frame records, a malformed record, an existing output.
+/// Everything is checked before the new journal is created.
+RunSummary retrack_journal(const std::string& old_path, const std::string& new_path, const RetrackOptions& options,
+                           Construction& construction);
+
+}  // namespace c3d::ar

@@ -1,0 +1,130 @@
+#include "c3d/ar_runtime/retrack.h"
+
+#include <filesystem>
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "c3d/ar_runtime/ar_error.h"
+#include "c3d/ar_runtime/ar_records.h"
+#include "c3d/ar_runtime/window_button_recovery.h"
+#include "c3d/core/journal/journal_open.h"
+#include "c3d/core/journal/journal_recorder.h"
+#include "c3d/core/journal/sqlite_journal.h"
+#include "c3d/core/state_hash.h"
+
+namespace c3d::ar {
+namespace {
+
+std::string record_where(const std::string& path, std::size_t index, const journal::EventRecord& e) {
+  return path + ": record " + std::to_string(index) + " (" + e.key + " at t = " + std::to_string(e.t) + ")";
+}
+
+/// What the first pass learns: the window button per frame, the old final hash.
+struct OldSession {
+  journal::SessionHeader header;
+  Rig rig;
+  CameraModel camera;
+  std::vector<bool> window_button;
+  std::optional<std::string> final_hash;
+};
+
+OldSession read_old_session(const journal::JournalReader& reader, const std::string& path,
+                            const RetrackOptions& options) {
+  OldSession old;
+  old.header = reader.header();
+  const auto& f = old.header.fields;
+  const std::string program = f.contains("program") && f["program"].is_string() ? f["program"].get<std::string>() : "";
+  if (program != "c3d-ar")
+    throw ArError(path + ": not an AR journal (its header's program is " +
+                  (program.empty() ? std::string("not given") : "'" + program + "'") + ", not c3d-ar)");
+  if (f.contains("desktop") && f["desktop"] == true)
+    throw ArError(path + ": a desktop session (no camera frames to re-track)");
+  // The old rig decides the old button marker; the new one (if given) tracks.
+  if (!f.contains("rig")) throw ArError(path + ": the header has no rig");
+  old.rig = parse_rig(f["rig"], path + " header");
+  if (options.camera) {
+    old.camera = *options.camera;
+  } else {
+    if (!f.contains("camera")) throw ArError(path + ": the header has no camera (give --calib)");
+    old.camera = camera_from_json(f["camera"], path + " header");
+  }
+  WindowButtonRecovery window(old.rig);
+  std::size_t frames = 0;
+  reader.for_each(0, [&](std::size_t index, const journal::Record& r) {
+    if (const auto* e = std::get_if<journal::EventRecord>(&r); e && e->key == kFrameRecordKey) {
+      try {
+        if (!e->data.is_object() || !e->data.contains("frame") || !e->data["frame"].is_number_integer())
+          throw ArError("needs an integer \"frame\"");
+        detections_of(*e);
+        window.add(r);
+      } catch (const std::exception& x) {
+        throw ArError(record_where(path, index, *e) + ": " + x.what());
+      }
+      ++frames;
+      return true;
+    }
+    if (const auto* c = std::get_if<journal::CommandRecord>(&r)) old.final_hash = c->hash;
+    window.add(r);
+    return true;
+  });
+  if (frames == 0) throw ArError(path + ": no ar_frame records (nothing to re-track)");
+  old.window_button = window.finish();
+  return old;
+}
+
+}  // namespace
+
+RunSummary retrack_journal(const std::string& old_path, const std::string& new_path, const RetrackOptions& options,
+                           Construction& construction) {
+  if (!std::filesystem::exists(old_path)) throw ArError(old_path + ": no such journal");
+  if (std::filesystem::exists(new_path))
+    throw ArError("journal " + new_path + " exists (a journal is never overwritten)");
+  std::unique_ptr<journal::JournalReader> reader;
+  try {
+    reader = journal::open_journal_reader(old_path);
+  } catch (const std::exception& e) {
+    throw ArError(old_path + ": " + e.what());
+  }
+  const OldSession old = read_old_session(*reader, old_path, options);
+  const Rig rig = options.rig ? *options.rig : old.rig;
+
+  const auto& old_fields = old.header.fields;
+  const std::string source = old_fields.contains("source") && old_fields["source"].is_string()
+                                 ? old_fields["source"].get<std::string>()
+                                 : old_path;
+  journal::SessionHeader header = ar_session_header(rig, old.camera, source);
+  for (const char* carried : {"student", "exercise"})
+    if (old.header.fields.contains(carried)) header.fields[carried] = old.header.fields[carried];
+  nlohmann::ordered_json from;
+  from["from"] = old_path;
+  from["from_final_hash"] = old.final_hash ? nlohmann::ordered_json(*old.final_hash) : nlohmann::ordered_json();
+  from["static_camera"] = options.tracker.static_camera;
+  from["filter"] = options.tracker.filter;
+  header.fields[kRetrackHeaderKey] = from;
+
+  journal::RecorderOptions ro;
+  ro.samples_when_full = journal::FullPolicy::Block;  // not live: lose nothing, the same journal every time
+  journal::Recorder recorder(std::make_unique<journal::SqliteJournalWriter>(new_path), header, ro);
+  RigTracker tracker(rig, old.camera, options.tracker);
+  ArSession session(tracker, construction, [&](const journal::Record& r) { recorder.record(r); }, options.session);
+  RunSummary summary;
+  summary.timed = false;
+  std::size_t frame = 0;
+  reader->for_each(0, [&](std::size_t, const journal::Record& r) {
+    const auto* e = std::get_if<journal::EventRecord>(&r);
+    if (!e || e->key != kFrameRecordKey) return true;
+    ButtonInput window;
+    window.key = old.window_button.at(frame++);
+    const auto out = session.process_detections(detections_of(*e), e->data["frame"].get<int64_t>(), e->t, window);
+    ++summary.frames;
+    summary.tracked_frames += out.tracked.world_visible;
+    return true;
+  });
+  recorder.close();
+  summary.commands = session.layer().command_count();
+  summary.final_hash = state_hash(construction);
+  return summary;
+}
+
+}  // namespace c3d::ar

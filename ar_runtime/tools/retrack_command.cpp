@@ -1,0 +1,46 @@
+#include <iostream>
+#include <memory>
+
+#include "ar_commands.h"
+#include "c3d/ar_runtime/ar_error.h"
+#include "c3d/ar_runtime/retrack.h"
+
+namespace c3d::ar::tools {
+namespace {
+
+struct RetrackArgs {
+  std::string old_journal, out, rig, calib;
+  bool static_camera = false, no_filter = false;
+};
+
+int retrack(const RetrackArgs& a) {
+  try {
+    RetrackOptions o;
+    if (!a.rig.empty()) o.rig = read_rig_file(a.rig);
+    if (!a.calib.empty()) o.camera = read_camera_file(a.calib);
+    o.tracker.static_camera = a.static_camera;
+    o.tracker.filter = !a.no_filter;
+    Construction construction;
+    print_summary(std::cout, retrack_journal(a.old_journal, a.out, o, construction));
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "c3d-ar retrack: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+void add_retrack_command(CLI::App& app) {
+  auto a = std::make_shared<RetrackArgs>();
+  CLI::App* cmd = app.add_subcommand("retrack", "Re-run an AR session's journaled detections with the current tracker");
+  cmd->add_option("journal", a->old_journal, "The old session (a journal written by c3d-ar run)")->required();
+  cmd->add_option("-o,--out", a->out, "The new journal (a new .sqlite file; never overwritten)")->required();
+  cmd->add_option("--rig", a->rig, "A rig file instead of the old header's (e.g. a corrected tip offset)");
+  cmd->add_option("--calib", a->calib, "A camera file instead of the old header's");
+  cmd->add_flag("--static-camera", a->static_camera, "The camera stood still (on the table)");
+  cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing");
+  cmd->callback([a] { set_exit_code(retrack(*a)); });
+}
+
+}  // namespace c3d::ar::tools
