@@ -59,7 +59,7 @@ bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const 
       g += JtW * r;
     }
     bool stepped = false;
-    while (lambda < 1e10) {
+    while (lambda < 1e8) {
       cv::Matx66d A = H;
       for (int d = 0; d < 6; ++d) A(d, d) *= 1 + lambda;
       cv::Vec6d step;
@@ -67,25 +67,25 @@ bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const 
         lambda *= 10;
         continue;
       }
+      // A step below 1e-12 (radians, metres) changes nothing a tracker can see.
+      if (cv::norm(step) < 1e-12) return improved;
       cv::Mat r2 = rvec.clone(), t2 = tvec.clone();
       for (int d = 0; d < 3; ++d) {
         r2.at<double>(d) += step[d];
         t2.at<double>(d) += step[3 + d];
       }
       std::vector<cv::Point2d> p2;
-      cv::Mat j2;
-      cv::projectPoints(c.object, r2, t2, cv::Mat(K), distortion, p2, j2);
+      cv::projectPoints(c.object, r2, t2, cv::Mat(K), distortion, p2);
       const double cost2 = weighted_cost(c, p2);
       if (cost2 < cost) {
-        const bool converged = cost - cost2 < 1e-12 * (1 + cost);
+        const bool converged = cost - cost2 < 1e-10 * cost;
         rvec = r2;
         tvec = t2;
-        projected = std::move(p2);
-        jacobian = j2;
         cost = cost2;
         lambda = std::max(lambda / 10, 1e-9);
         stepped = improved = true;
         if (converged) return true;
+        cv::projectPoints(c.object, rvec, tvec, cv::Mat(K), distortion, projected, jacobian);
         break;
       }
       lambda *= 10;

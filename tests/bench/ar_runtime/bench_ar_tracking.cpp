@@ -13,6 +13,7 @@
 
 #include "c3d/ar_runtime/ar_session.h"
 #include "c3d/ar_runtime/overlay.h"
+#include "c3d/ar_runtime/rig_pose.h"
 #include "c3d/ar_runtime/rig_tracker.h"
 #include "c3d/ar_runtime/tag_scene.h"
 
@@ -81,6 +82,24 @@ void BM_TrackerFrame(benchmark::State& state) {
   state.counters["devices"] = static_cast<double>(devices);
 }
 
+// The pose step alone on one frame's detections: the world board, pen and
+// PIP (IPPE_SQUARE candidates, then the weighted refinement when the third
+// argument is 1), no detection.
+void BM_RigPoses(benchmark::State& state) {
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  TagDetector detector;
+  const auto detections = detector.detect(s.frame);
+  std::size_t poses = 0;
+  for (auto _ : state) {
+    RigPoseOptions o;
+    o.refine = state.range(2) != 0;
+    poses = estimate_rig_pose(s.rig.world, detections, s.cam, o).has_value();
+    for (const auto& d : s.rig.devices) poses += estimate_rig_pose(d.tags, detections, s.cam, o).has_value();
+    benchmark::DoNotOptimize(poses);
+  }
+  state.counters["poses"] = static_cast<double>(poses);
+}
+
 void BM_EndToEnd640(benchmark::State& state) {
   Scene s(640, 480);
   RigTracker tracker(s.rig, s.cam);
@@ -107,6 +126,7 @@ void BM_EndToEnd640(benchmark::State& state) {
 
 BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RigPoses)->Args({640, 480, 1})->Args({640, 480, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
 // Argument: the overlay's MSAA samples (1, the runtime's default, or 4).
 BENCHMARK(BM_EndToEnd640)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
