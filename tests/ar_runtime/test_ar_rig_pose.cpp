@@ -1,5 +1,7 @@
 // Rig poses from painted frames: the whole board, partial views (tags cut
 // off or covered), the pen and the PIP in the world frame.
+#include <random>
+
 #include "ar_test_support.h"
 #include "c3d/ar_runtime/rig_pose.h"
 #include "c3d/ar_runtime/rig_tracker.h"
@@ -112,6 +114,66 @@ TEST(ArRigPose, RejectsAPoseThatDoesNotFitTheCorners) {
   std::vector<RigTag> wrong = v.rig.world;
   wrong[1].center = wrong[0].center + Vec3(0.03, 0, 0);
   EXPECT_FALSE(estimate_rig_pose(wrong, ds, v.cam).has_value());
+}
+
+TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {
+  // What a re-tracked journal may hold (its ar_frame records come from a
+  // student's file): ids of the rig and others, repeated ids, corners in and
+  // out of the image, collinear, coincident and self-intersecting quads,
+  // huge coordinates. Every frame must give finite poses or none.
+  Views v;
+  TrackerOptions o;
+  RigTracker tracker(v.rig, v.cam, o);
+  const auto real = v.detector.detect(
+      test::paint_rig(v.scene, v.cam, look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}),
+                      {{"pen0", pose({-0.12, 0.05, 0.06}, 25)}, {"pip0", pose({0.1, -0.14, 0.03}, -15)}}));
+  std::mt19937 rng(11);
+  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  int poses = 0;
+  for (int frame = 0; frame < 1500; ++frame) {
+    std::vector<TagDetection> ds;
+    const int n = pick(9);
+    for (int k = 0; k < n; ++k) {
+      TagDetection d = real[static_cast<std::size_t>(pick(static_cast<int>(real.size())))];
+      switch (pick(7)) {
+        case 0: break;  // a real detection, perhaps repeated
+        case 1:         // jittered by up to a few pixels
+          for (auto& c : d.corners) c += cv::Point2d(uniform(-3, 3), uniform(-3, 3));
+          break;
+        case 2:  // anywhere in the image
+          for (auto& c : d.corners) c = {uniform(0, v.cam.width), uniform(0, v.cam.height)};
+          break;
+        case 3:  // all corners on one point or on one line
+          for (int i = 1; i < 4; ++i) d.corners[i] = pick(2) ? d.corners[0] : d.corners[0] + i * cv::Point2d(7, 3);
+          break;
+        case 4:  // a bow tie
+          std::swap(d.corners[1], d.corners[2]);
+          break;
+        case 5:  // huge coordinates
+          d.corners[pick(4)] = {uniform(-1e12, 1e12), uniform(-1e12, 1e12)};
+          break;
+        default:  // an id the rig may not have
+          d.id = pick(600);
+      }
+      ds.push_back(d);
+    }
+    TrackedFrame f;
+    ASSERT_NO_THROW(f = tracker.process_detections(ds, frame, frame / 30.0)) << "frame " << frame;
+    auto finite = [](const Eigen::Isometry3d& T) { return T.matrix().allFinite(); };
+    if (f.world_from_camera) EXPECT_TRUE(finite(*f.world_from_camera)) << "frame " << frame;
+    for (const auto& d : f.devices) EXPECT_TRUE(finite(d.world_from_device)) << "frame " << frame << " " << d.device;
+    std::vector<const std::vector<RigTag>*> rigs{&v.rig.world};
+    for (const auto& d : v.rig.devices) rigs.push_back(&d.tags);
+    for (const auto* tags : rigs) {
+      std::optional<RigPose> p;
+      ASSERT_NO_THROW(p = estimate_rig_pose(*tags, ds, v.cam)) << "frame " << frame;
+      if (!p) continue;
+      ++poses;
+      EXPECT_TRUE(finite(p->camera_from_rig) && std::isfinite(p->rms_px)) << "frame " << frame;
+    }
+  }
+  EXPECT_GT(poses, 300);  // the real detections among them gave poses (611 of 4500 rig fits)
 }
 
 }  // namespace
