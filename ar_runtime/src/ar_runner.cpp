@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <ostream>
+#include <variant>
 
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,6 +14,8 @@
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/ar_records.h"
 #include "c3d/ar_runtime/desktop_keys.h"
+#include "c3d/ar_runtime/key_source.h"
+#include "c3d/core/journal/checkpoint_maker.h"
 #include "c3d/core/journal/journal_recorder.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/state_hash.h"
@@ -36,6 +39,14 @@ cv::VideoWriter open_writer(const std::string& path, cv::Size size, double fps) 
   return w;
 }
 
+/// DIR/frame_NNNNNN.png.
+void write_frame_png(const std::string& dir, int64_t index, const cv::Mat& image) {
+  char name[64];
+  std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(index));
+  const std::string path = (std::filesystem::path(dir) / name).string();
+  if (!cv::imwrite(path, image)) throw ArError("cannot write " + path);
+}
+
 struct Window {
   std::string name = "c3d-ar";
   ButtonInput buttons;
@@ -56,20 +67,43 @@ struct Window {
   bool open;
 };
 
-/// The journal: a recorder on a new SQLite file, or nothing.
+/// The journal on a new SQLite file, or nothing. Live: a recorder, whose
+/// writer thread commits every 20 ms, so the file's pages (not its records)
+/// depend on timing. `in_order` (a key file's run): written on this thread
+/// with the recorder's checkpoints and a commit every 4096 records, so the
+/// file is the same bytes every time.
 struct Journal {
+  static constexpr std::size_t kRecordsPerCommit = 4096;
   std::unique_ptr<journal::Recorder> recorder;
-  Journal(const std::string& path, const journal::SessionHeader& header) {
+  std::unique_ptr<journal::SqliteJournalWriter> writer;  // in order
+  std::unique_ptr<journal::CheckpointMaker> checkpoints;
+  std::size_t records = 0;
+  Journal(const RunOptions& options, journal::SessionHeader header, bool in_order = false) {
+    const std::string& path = options.record;
     if (path.empty()) return;
     if (std::filesystem::exists(path)) throw ArError("journal " + path + " exists (a journal is never overwritten)");
-    recorder = std::make_unique<journal::Recorder>(std::make_unique<journal::SqliteJournalWriter>(path), header);
+    if (in_order) {
+      writer = std::make_unique<journal::SqliteJournalWriter>(path);
+      writer->write_header(header);
+      checkpoints = std::make_unique<journal::CheckpointMaker>();
+    } else {
+      recorder = std::make_unique<journal::Recorder>(std::make_unique<journal::SqliteJournalWriter>(path), header);
+    }
   }
   RecordSink sink() {
+    if (writer) return [this](const journal::Record& rec) { append(rec); };
     if (!recorder) return {};
     return [r = recorder.get()](const journal::Record& rec) { r->record(rec); };
   }
+  void append(const journal::Record& rec) {
+    writer->append(rec);
+    if (const auto* c = std::get_if<journal::CommandRecord>(&rec))
+      if (auto cp = checkpoints->after(*c)) writer->append_checkpoint(*cp);
+    if (++records % kRecordsPerCommit == 0) writer->flush();
+  }
   void close() {
     if (recorder) recorder->close();
+    if (writer) writer->close();
   }
 };
 
@@ -78,7 +112,7 @@ struct Journal {
 RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& camera, const RunOptions& options,
                        Construction& construction) {
   RigTracker tracker(rig, camera, options.tracker);
-  Journal journal(options.record, ar_session_header(rig, camera, options.source_name.empty() ? source.describe()
+  Journal journal(options, ar_session_header(rig, camera, options.source_name.empty() ? source.describe()
                                                                                             : options.source_name));
   ArSession session(tracker, construction, journal.sink(), options.session);
   const bool draw = options.show || !options.out_dir.empty() || !options.video_out.empty();
@@ -117,12 +151,7 @@ RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& c
       l["total_ms"] = total;
       session.record(journal::EventRecord{frame->t, kLatencyRecordKey, l});
     }
-    if (!options.out_dir.empty()) {
-      char name[64];
-      std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(frame->index));
-      if (!cv::imwrite((std::filesystem::path(options.out_dir) / name).string(), composed))
-        throw ArError("cannot write " + (std::filesystem::path(options.out_dir) / name).string());
-    }
+    if (!options.out_dir.empty()) write_frame_png(options.out_dir, frame->index, composed);
     if (!options.video_out.empty()) {
       if (!overlay_video.isOpened()) overlay_video = open_writer(options.video_out, composed.size(), source.fps());
       overlay_video.write(composed);
@@ -142,40 +171,56 @@ RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& c
   return summary;
 }
 
-RunSummary run_desktop(const RunOptions& options, Construction& construction, const CameraModel& view) {
-  if (!options.show) throw ArError("desktop mode needs --show: its keys come from the window");
+RunSummary run_desktop(const RunOptions& options, Construction& construction, const CameraModel& view,
+                       KeySource* keys) {
+  if (!keys && !options.show)
+    throw ArError("desktop mode needs --show (the window's keys) or --keys FILE (a key file)");
+  if (!(options.fps > 0)) throw ArError("desktop mode needs a frame rate > 0");
   // A rig with no tags: the desktop session has no tracker, only the layer.
   Rig rig;
   RigTracker tracker(rig, view, options.tracker);
   journal::SessionHeader header = ar_session_header(rig, view, "desktop");
   header.fields["desktop"] = true;
-  Journal journal(options.record, header);
+  header.fields["devices"] = {"hmd0", "pen0", "pip0"};  // the key map's virtual devices
+  Journal journal(options, header, /*in_order=*/keys != nullptr);
   ArSession session(tracker, construction, journal.sink(), options.session);
-  Overlay overlay(view, options.overlay);
-  Window window(true);
-  const Clock clock = steady_clock_seconds();
-  const double origin = clock();
+  const bool draw = options.show || !options.out_dir.empty() || !options.video_out.empty();
+  std::unique_ptr<Overlay> overlay;
+  if (draw) overlay = std::make_unique<Overlay>(view, options.overlay);
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  Window window(options.show);
+  std::unique_ptr<KeySource> window_keys;
+  if (!keys) keys = (window_keys = make_window_key_source(window.buttons)).get();
+  cv::VideoWriter video;
   RunSummary summary;
+  cv::Mat image;
+  bool changed = true;  // only keys change the scene: frames without keys show the last image
+  bool last = false;
   while (options.max_frames < 0 || summary.frames < options.max_frames) {
-    const auto hmd = session.layer().view(0).viewpoint.value_or(interaction::DesktopRig::home_hmd());
-    const auto cam = sim::render::Camera::from_device_pose(hmd.position, hmd.rotation, render_intrinsics(view));
-    const cv::Mat image = overlay.render(cam, construction, session.layer());
-    cv::imshow(window.name, image);
-    ++summary.frames;
-    const int key = cv::waitKeyEx(30);
-    if (is_quit_key(key)) break;
-    const double t = clock() - origin;
-    if (const auto name = desktop_key_name(key)) {
-      if (*name == "space") {
-        session.process_key({t, 0, "space", window.space.press()});
-      } else {
-        session.process_key({t, 0, *name, true});
+    if (draw) {
+      if (changed) {
+        const auto hmd = session.layer().view(0).viewpoint.value_or(interaction::DesktopRig::home_hmd());
+        const auto cam = sim::render::Camera::from_device_pose(hmd.position, hmd.rotation, render_intrinsics(view));
+        image = overlay->render(cam, construction, session.layer());
+        if (window.open) cv::imshow(window.name, image);
       }
+      if (!options.out_dir.empty()) write_frame_png(options.out_dir, summary.frames, image);
+      if (!options.video_out.empty()) {
+        if (!video.isOpened()) video = open_writer(options.video_out, image.size(), options.fps);
+        video.write(image);
+      }
+      if (window.open && !window_keys) cv::waitKey(1);  // a scripted run's window only needs its events handled
     }
-    if (window.buttons.mouse != window.buttons.key) {  // the mouse button presses and releases
-      window.buttons.key = window.buttons.mouse;
-      session.process_key({t, 0, "space", window.buttons.mouse});
-    }
+    ++summary.frames;
+    if (last) break;
+    // Frame i spans [i/fps, (i+1)/fps): its keys are drawn in frame i+1.
+    // The window's keys: OpenCV keeps one key per wait, so a key pressed
+    // while a frame is drawn waits, a second one is lost; drawing only after
+    // keys keeps that window short.
+    const KeyPoll poll = keys->poll(static_cast<double>(summary.frames) / options.fps);
+    for (const auto& k : poll.keys) session.process_key(k);
+    changed = !poll.keys.empty();
+    last = poll.quit;
   }
   journal.close();
   summary.commands = session.layer().command_count();

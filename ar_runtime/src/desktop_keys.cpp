@@ -26,6 +26,12 @@ std::optional<std::string> desktop_key_name(int code) {
   }
 }
 
+const std::vector<std::string>& desktop_key_names() {
+  static const std::vector<std::string> names{"left", "right", "up", "down", "page_up", "page_down",
+                                              "home", "end", "space", "0", "1", "w", "e", "d", "g", "t", "r", "f"};
+  return names;
+}
+
 bool is_quit_key(int code) { return code == 27 || (code & 0xffff) == 'q'; }
 
 }  // namespace c3d::ar

@@ -10,7 +10,7 @@ namespace {
 
 struct RunArgs {
   int camera = -1;
-  std::string video, images, calib, rig, record, out, video_out, save_camera;
+  std::string video, images, calib, rig, record, out, video_out, save_camera, keys;
   bool desktop = false, show = false, no_latency = false, static_camera = false, no_filter = false;
   double fps = 30;
   int64_t max_frames = -1;
@@ -27,13 +27,16 @@ int run(const RunArgs& a) {
     o.camera_video = a.save_camera;
     o.latency = !a.no_latency;
     o.max_frames = a.max_frames;
+    o.fps = a.fps;
     o.tracker.static_camera = a.static_camera;
     o.tracker.filter = !a.no_filter;
     Construction construction;
     RunSummary s;
     if (a.desktop) {
       const CameraModel view = a.calib.empty() ? CameraModel::from_fov(1280, 720, 60) : read_camera_file(a.calib);
-      s = run_desktop(o, construction, view);
+      std::unique_ptr<KeySource> keys;
+      if (!a.keys.empty()) keys = make_script_key_source(read_key_file(a.keys));
+      s = run_desktop(o, construction, view, keys.get());
     } else {
       if (a.calib.empty() || a.rig.empty()) throw ArError("--calib and --rig are needed (except with --desktop)");
       const CameraModel camera = read_camera_file(a.calib);
@@ -60,7 +63,10 @@ void add_run_command(CLI::App& app) {
   auto* cam = cmd->add_option("--camera", a->camera, "Camera device index (OpenCV VideoCapture)");
   auto* vid = cmd->add_option("--video", a->video, "A video file (its own frame times)");
   auto* img = cmd->add_option("--images", a->images, "A folder of images in name order (frame i at i/fps)");
-  auto* desk = cmd->add_flag("--desktop", a->desktop, "No camera: the keyboard drives pen and PIP (needs --show)");
+  auto* desk = cmd->add_flag("--desktop", a->desktop,
+                             "No camera: the keyboard drives pen and PIP (needs --show or --keys)");
+  cmd->add_option("--keys", a->keys, "Desktop mode's keys from a key file (JSON Lines, docs/ar.md); no window needed")
+      ->needs(desk);
   cam->excludes(vid, img, desk);
   vid->excludes(img, desk);
   img->excludes(desk);
@@ -71,7 +77,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--show", a->show, "Show the overlay in a window (space: pen button, mouse: pen button, q/Esc: quit)");
   cmd->add_option("--out", a->out, "Write the overlay frames as PNG files into DIR");
   cmd->add_option("--video-out", a->video_out, "Write the overlay frames as a video");
-  cmd->add_option("--fps", a->fps, "Frames per second of --images (default 30)");
+  cmd->add_option("--fps", a->fps, "Frames per second of --images or --desktop (default 30)");
   cmd->add_option("--max-frames", a->max_frames, "Stop after this many frames");
   cmd->add_flag("--no-latency", a->no_latency, "Do not journal per-frame latency (byte-identical journals of a file)");
   cmd->add_flag("--static-camera", a->static_camera, "The camera stands still (on the table)");

@@ -2,7 +2,6 @@
 // folder into a journal (deterministic without latency records, which are
 // the only difference otherwise), errors and usage exit codes, and the
 // window path under Xvfb.
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "ar_test_support.h"
+#include "ar_tool_support.h"
 #include "c3d/ar_runtime/ar_records.h"
 #include "c3d/ar_runtime/calibration.h"
 #include "c3d/core/journal/journal_open.h"
@@ -24,22 +24,10 @@ namespace c3d::ar {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kTool = std::string(C3D_BINARY_DIR) + "/bin/c3d-ar";
+const std::string kTool = test::kArTool;
 
-struct ToolRun {
-  int code;
-  std::string out;
-};
-
-ToolRun run(const std::string& args) {
-  const std::string cmd = args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using test::ToolRun;
+ToolRun run(const std::string& args) { return test::run_tool(args); }
 
 struct TempDir {
   fs::path path;
@@ -185,12 +173,12 @@ TEST(ArCli, ErrorsNameTheProblemAndUsageErrorsExit2) {
 
 TEST(ArCli, WindowPathUnderXvfb) {
   ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::has_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
   TempDir dir;
   write_frames(dir / "frames");
   const std::string rig = std::string(C3D_SOURCE_DIR) + "/recordings/ar/example_rig.json";
   const std::string cam = std::string(C3D_SOURCE_DIR) + "/recordings/ar/webcam_640x480_uncalibrated.yml";
-  const ToolRun r = run("xvfb-run -a " + kTool + " run --images " + (dir / "frames") + " --calib " + cam + " --rig " + rig +
+  const ToolRun r = run(test::under_xvfb(kTool) + " run --images " + (dir / "frames") + " --calib " + cam + " --rig " + rig +
                     " --show --max-frames 4");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("frames 4"), std::string::npos) << r.out;
@@ -198,12 +186,12 @@ TEST(ArCli, WindowPathUnderXvfb) {
 
 TEST(ArCli, DesktopModeOpensItsWindowUnderXvfbAndNeedsShow) {
   ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::has_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
   TempDir dir;
   const ToolRun no_window = run(kTool + " run --desktop");
   EXPECT_EQ(no_window.code, 1);
   EXPECT_NE(no_window.out.find("--show"), std::string::npos) << no_window.out;
-  const ToolRun r = run("xvfb-run -a " + kTool + " run --desktop --show --max-frames 3 --record " + (dir / "d.sqlite"));
+  const ToolRun r = run(test::under_xvfb(kTool) + " run --desktop --show --max-frames 3 --record " + (dir / "d.sqlite"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("frames 3"), std::string::npos) << r.out;
   const auto reader = journal::open_journal_reader(dir / "d.sqlite");

@@ -1,9 +1,10 @@
 #pragma once
 // The loop behind `c3d-ar run`: frames from a source through the session
 // (tracking, samples, interaction layer, journal) to the overlay, shown in a
-// window or written as images or a video; or the desktop mode, where the
-// window's keyboard drives pen and PIP. Per-frame latency (frame in -> overlay
-// out) is measured with a real clock and journaled as ar_latency records,
+// window or written as images or a video; or the desktop mode, where keys
+// (the window's, or a key file's: key_source.h) drive pen and PIP. Per-frame
+// latency (frame in -> overlay out) is measured with a real clock and
+// journaled as ar_latency records,
 // which nothing compares (--no-latency leaves them out, and then a run on a
 // file journals the same bytes every time).
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include "c3d/ar_runtime/ar_session.h"
 #include "c3d/ar_runtime/camera_model.h"
 #include "c3d/ar_runtime/frame_source.h"
+#include "c3d/ar_runtime/key_source.h"
 #include "c3d/ar_runtime/overlay.h"
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/rig_tracker.h"
@@ -28,6 +30,7 @@ struct RunOptions {
   std::string video_out;        // overlay frames as a video; empty: none
   bool latency = true;          // journal ar_latency records
   int64_t max_frames = -1;      // stop after this many frames (-1: the whole source)
+  double fps = 30;              // desktop mode's frame rate (session time of frame i: i/fps)
   TrackerOptions tracker;
   ArSessionOptions session;
   OverlayOptions overlay;
@@ -47,8 +50,16 @@ struct RunSummary {
 /// for what cannot be done; a partial journal is closed, never removed.
 RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& camera, const RunOptions& options,
                        Construction& construction);
-/// Desktop mode: no camera; needs options.show (the keys come from the window).
-RunSummary run_desktop(const RunOptions& options, Construction& construction, const CameraModel& view);
+/// Desktop mode: no camera; `keys` drive pen, PIP and viewpoint (core's
+/// DesktopRig), the scene is drawn from the viewpoint with `view`'s
+/// intrinsics (when shown or written). Frame i spans [i/fps, (i+1)/fps) of
+/// session time; the keys of its span are applied after it is drawn. Ends
+/// when the keys quit (after one more frame, showing their effect) or after
+/// max_frames. Without `keys`: the window's keys (needs options.show), with
+/// a real clock; a key file's keys (key_source.h) make the journal the same
+/// bytes on every run.
+RunSummary run_desktop(const RunOptions& options, Construction& construction, const CameraModel& view,
+                       KeySource* keys = nullptr);
 
 /// Writes a summary ("frames ...", "commands ...", "hash ...") for the CLI.
 void print_summary(std::ostream& out, const RunSummary& s);

@@ -8,12 +8,16 @@
 // the window presses and releases it directly.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace c3d::ar {
 
 /// "left", "right", "up", "down", "page_up", "page_down", "home", "end",
 /// "space", "0", "1", "w", "e", "d", "g", "t", "r", "f"; nullopt for any other code.
 std::optional<std::string> desktop_key_name(int opencv_key_code);
+
+/// Those names, in that order (what a key file may say).
+const std::vector<std::string>& desktop_key_names();
 
 /// The escape key or 'q': leave the window.
 bool is_quit_key(int opencv_key_code);
