@@ -134,6 +134,13 @@ void layout_pages(const TagFamily& family, const Layout& l, const PageFrame& pf,
     y_lo = std::min(y_lo, ys.back().first);
     y_hi = std::max(y_hi, ys.back().second);
   }
+  if (l.panel) {  // the whole panel, so that its edges are on the paper
+    using G = interaction::PanelGeometry;
+    x_lo = std::min(x_lo, -1000 * G::kHalfWidth);
+    x_hi = std::max(x_hi, 1000 * G::kHalfWidth);
+    y_lo = std::min(y_lo, -1000 * G::kHalfHeight);
+    y_hi = std::max(y_hi, 1000 * G::kHalfHeight);
+  }
   const auto cx = cuts(x_lo, x_hi, pf.content_width(), xs);
   const auto cy = cuts(y_lo, y_hi, pf.content_height(), ys);
   const std::size_t first = pages.size();
@@ -168,7 +175,7 @@ void layout_pages(const TagFamily& family, const Layout& l, const PageFrame& pf,
         b += "<rect x=\"" + num(px(-1000 * G::kHalfWidth)) + "\" y=\"" + num(py(1000 * G::kHalfHeight)) +
              "\" width=\"" + num(2000 * G::kHalfWidth) + "\" height=\"" + num(2000 * G::kHalfHeight) +
              "\" fill=\"none\" stroke=\"#000\" stroke-width=\"0.3\"" + kDashed + "/>\n";
-        b += text(px(-1000 * G::kHalfWidth) + 1, py(-1000 * G::kHalfHeight) - 1.5, 2.5,
+        b += text(px(-1000 * G::kHalfWidth) + 1, py(1000 * G::kHalfHeight) + 3.5, 2.5,
                   "the panel's edge (" + num(2000 * G::kHalfWidth) + " x " + num(2000 * G::kHalfHeight) + " mm)", kGray);
       }
       // The origin and the axes (under the tags: a tag may sit on them).

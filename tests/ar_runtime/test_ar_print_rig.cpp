@@ -85,15 +85,17 @@ TEST(ArPrintRig, PagesAreInMillimetresAndTheSameRigGivesTheSameBytes) {
   EXPECT_NE(rig_sheet(compact_rig(), letter)[0].svg.find("width=\"215.9mm\" height=\"279.4mm\""), std::string::npos);
   letter.page = "a3";
   EXPECT_THROW(rig_sheet(compact_rig(), letter), ArError);
-  // Board, PIP panel, pieces.
-  ASSERT_EQ(a.size(), 3u);
+  // The board; the PIP panel (340 mm wide: two tiles, a tag on each); the pieces.
+  ASSERT_EQ(a.size(), 4u);
   EXPECT_EQ(a[0].tags.size(), 5u);
-  EXPECT_EQ(a[1].tags.size(), 2u);
-  EXPECT_EQ(a[2].tags.size(), 2u);
-  EXPECT_EQ(a[2].tags[1].role, "button");
-  EXPECT_NE(a[2].svg.find("pen0 tag 10 (30 mm black)"), std::string::npos);
-  EXPECT_NE(a[2].svg.find("centre (-70, 0, 5) mm"), std::string::npos);
-  EXPECT_NE(a[2].svg.find("faces +z, top edge towards +y"), std::string::npos);
+  EXPECT_EQ(a[1].tags.size(), 1u);
+  EXPECT_EQ(a[2].tags.size(), 1u);
+  EXPECT_NE(a[1].svg.find("the panel's edge (340 x 240 mm)"), std::string::npos);
+  ASSERT_EQ(a[3].tags.size(), 2u);
+  EXPECT_EQ(a[3].tags[1].role, "button");
+  EXPECT_NE(a[3].svg.find("pen0 tag 10 (30 mm black)"), std::string::npos);
+  EXPECT_NE(a[3].svg.find("centre (-70, 0, 5) mm"), std::string::npos);
+  EXPECT_NE(a[3].svg.find("faces +z, top edge towards +y"), std::string::npos);
 }
 
 TEST(ArPrintRig, ABoardLargerThanAPageIsTiledWithoutCuttingATag) {
