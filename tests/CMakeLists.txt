@@ -67,7 +67,7 @@ if(TARGET c3d_grader)
   c3d_add_module_tests(c3d_grader_tests grader/*.cpp LIBS c3d::grader TOOLS c3d-grade)
 endif()
 if(TARGET c3d_ar_runtime)
-  c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp LIBS c3d::ar_runtime TOOLS c3d-ar)
+  c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp LIBS c3d::ar_runtime TOOLS c3d-ar c3d-grade)
 endif()
 
 if(C3D_BUILD_BENCHMARKS)

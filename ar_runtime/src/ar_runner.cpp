@@ -81,6 +81,8 @@ struct Journal {
   Journal(const RunOptions& options, journal::SessionHeader header, bool in_order = false) {
     const std::string& path = options.record;
     if (path.empty()) return;
+    for (const auto& [key, value] : options.header_extra.items()) header.fields[key] = value;
+    if (!options.session.given.empty()) header.fields["given"] = options.session.given;
     if (std::filesystem::exists(path)) throw ArError("journal " + path + " exists (a journal is never overwritten)");
     if (in_order) {
       writer = std::make_unique<journal::SqliteJournalWriter>(path);

@@ -1,6 +1,8 @@
 #include "c3d/ar_runtime/ar_session.h"
 
+#include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/ar_records.h"
+#include "c3d/core/state_hash.h"
 #include "c3d/core/interaction/pose.h"
 
 namespace c3d::ar {
@@ -26,12 +28,35 @@ journal::Sample camera_sample(const std::string& device, const Eigen::Isometry3d
   return device_sample(device, hmd, t);
 }
 
+namespace {
+
+interaction::InteractionOptions after_given(interaction::InteractionOptions o, std::size_t given) {
+  o.first_seq += static_cast<int64_t>(given);
+  return o;
+}
+
+}  // namespace
+
 ArSession::ArSession(RigTracker& tracker, Construction& construction, RecordSink sink, ArSessionOptions options)
     : tracker_(tracker),
       construction_(construction),
       sink_(std::move(sink)),
       options_(options),
-      layer_(construction, options.interaction) {}
+      layer_(construction, after_given(options.interaction, options.given.size())) {
+  int64_t seq = options_.interaction.first_seq;
+  for (const auto& command : options_.given) {
+    try {
+      construction_.apply(nlohmann::json(command));
+    } catch (const Error& e) {
+      throw ArError("given command " + std::to_string(seq) + " " + command.dump() + ": " + e.what());
+    }
+    journal::CommandRecord r;
+    r.seq = seq++;
+    r.command = command;
+    r.hash = state_hash(construction_);
+    record(r);
+  }
+}
 
 void ArSession::record(const journal::Record& r) {
   if (sink_) sink_(r);

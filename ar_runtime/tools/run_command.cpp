@@ -4,13 +4,14 @@
 #include "ar_commands.h"
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/ar_runner.h"
+#include "c3d/ar_runtime/exercise_start.h"
 
 namespace c3d::ar::tools {
 namespace {
 
 struct RunArgs {
   int camera = -1;
-  std::string video, images, calib, rig, record, out, video_out, save_camera, keys;
+  std::string video, images, calib, rig, record, out, video_out, save_camera, keys, exercise, student;
   bool desktop = false, show = false, no_latency = false, static_camera = false, no_filter = false;
   double fps = 30;
   int64_t max_frames = -1;
@@ -30,6 +31,12 @@ int run(const RunArgs& a) {
     o.fps = a.fps;
     o.tracker.static_camera = a.static_camera;
     o.tracker.filter = !a.no_filter;
+    if (!a.exercise.empty()) {
+      const ExerciseStart start = read_exercise_start(a.exercise);
+      o.session.given = start.given;
+      o.header_extra["exercise"] = start.exercise;
+    }
+    if (!a.student.empty()) o.header_extra["student"] = a.student;
     Construction construction;
     RunSummary s;
     if (a.desktop) {
@@ -73,6 +80,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--calib", a->calib, "Camera file (OpenCV YAML, c3d-ar calibrate)");
   cmd->add_option("--rig", a->rig, "Rig file (JSON, docs/ar.md)");
   cmd->add_option("--record", a->record, "Journal the session to a new SQLite file");
+  cmd->add_option("--exercise", a->exercise, "Start from this exercise's given objects (exercise.md); c3d-grade grades the journal");
+  cmd->add_option("--student", a->student, "The student's name in the journal's header");
   cmd->add_option("--save-camera", a->save_camera, "The camera frames as a video beside the journal (.avi/.mkv/.mp4)");
   cmd->add_flag("--show", a->show, "Show the overlay in a window (space: pen button, mouse: pen button, q/Esc: quit)");
   cmd->add_option("--out", a->out, "Write the overlay frames as PNG files into DIR");

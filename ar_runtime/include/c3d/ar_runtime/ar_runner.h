@@ -35,6 +35,9 @@ struct RunOptions {
   ArSessionOptions session;
   OverlayOptions overlay;
   std::string source_name;      // for the journal's header
+  /// More header fields (session.md's "student" and "exercise"); with
+  /// session.given set, the header's "given" lists those commands too.
+  nlohmann::ordered_json header_extra = nlohmann::ordered_json::object();
 };
 
 struct RunSummary {

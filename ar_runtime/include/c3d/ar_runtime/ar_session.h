@@ -35,6 +35,10 @@ struct ButtonInput {
 struct ArSessionOptions {
   interaction::InteractionOptions interaction;
   bool journal_detections = true;  // ar_frame records (needed to re-run the session)
+  /// Commands built before the first frame (an exercise's given objects,
+  /// exercise_start.h), journaled at t = 0 as the first commands; the
+  /// layer's commands count on from them.
+  std::vector<nlohmann::ordered_json> given;
 };
 
 struct FrameOutcome {
