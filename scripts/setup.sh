@@ -12,7 +12,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev ccache
   libosmesa6-dev libfreetype-dev fonts-dejavu-core     # sim: offscreen renderer and its font
   libopencv-dev libapriltag-dev                        # ar_runtime: camera, calibration, tags
-  chromium xvfb                                        # grader's report test, AR window test
+  chromium xvfb xdotool                                # grader's report test, AR window tests (xdotool types keys)
 )
 
 missing=()
