@@ -7,6 +7,7 @@
 
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/ar_records.h"
+#include "c3d/ar_runtime/exercise_start.h"
 #include "c3d/ar_runtime/window_button_recovery.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/journal_recorder.h"
@@ -27,6 +28,7 @@ struct OldSession {
   CameraModel camera;
   std::vector<bool> window_button;
   std::optional<std::string> final_hash;
+  std::vector<nlohmann::ordered_json> given;  // the header's "given" (c3d-ar run --exercise)
 };
 
 OldSession read_old_session(const journal::JournalReader& reader, const std::string& path,
@@ -49,6 +51,7 @@ OldSession read_old_session(const journal::JournalReader& reader, const std::str
     if (!f.contains("camera")) throw ArError(path + ": the header has no camera (give --calib)");
     old.camera = camera_from_json(f["camera"], path + " header");
   }
+  if (f.contains("given")) old.given = checked_given(f["given"], path + " header");
   WindowButtonRecovery window(old.rig);
   std::size_t frames = 0;
   reader.for_each(0, [&](std::size_t index, const journal::Record& r) {
@@ -88,13 +91,24 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
   }
   const OldSession old = read_old_session(*reader, old_path, options);
   const Rig rig = options.rig ? *options.rig : old.rig;
+  // The detections are the old family's ids in the old camera's pixels.
+  if (rig.family != old.rig.family)
+    throw ArError("the rig's family " + rig.family + " is not the journal's (" + old_path + ": " + old.rig.family +
+                  "), whose detections these are");
+  if (options.camera && old.header.fields.contains("camera")) {
+    const CameraModel was = camera_from_json(old.header.fields["camera"], old_path + " header");
+    if (was.width != options.camera->width || was.height != options.camera->height)
+      throw ArError("the camera file is for " + std::to_string(options.camera->width) + "x" +
+                    std::to_string(options.camera->height) + " images, " + old_path + " has " +
+                    std::to_string(was.width) + "x" + std::to_string(was.height));
+  }
 
   const auto& old_fields = old.header.fields;
   const std::string source = old_fields.contains("source") && old_fields["source"].is_string()
                                  ? old_fields["source"].get<std::string>()
                                  : old_path;
   journal::SessionHeader header = ar_session_header(rig, old.camera, source);
-  for (const char* carried : {"student", "exercise"})
+  for (const char* carried : {"student", "exercise", "given"})
     if (old.header.fields.contains(carried)) header.fields[carried] = old.header.fields[carried];
   nlohmann::ordered_json from;
   from["from"] = old_path;
@@ -107,7 +121,9 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
   ro.samples_when_full = journal::FullPolicy::Block;  // not live: lose nothing, the same journal every time
   journal::Recorder recorder(std::make_unique<journal::SqliteJournalWriter>(new_path), header, ro);
   RigTracker tracker(rig, old.camera, options.tracker);
-  ArSession session(tracker, construction, [&](const journal::Record& r) { recorder.record(r); }, options.session);
+  ArSessionOptions session_options = options.session;
+  session_options.given = old.given;  // the exercise's objects again, as the first commands
+  ArSession session(tracker, construction, [&](const journal::Record& r) { recorder.record(r); }, session_options);
   RunSummary summary;
   summary.timed = false;
   std::size_t frame = 0;

@@ -194,6 +194,7 @@ TEST(ArRetrack, ARigWithThePenTipOneCentimetreFurtherOutMovesTheClickedPointByIt
   EXPECT_EQ(b.commands[0].command["op"], "point");
   // The pen held level along world +x when it clicked: the point moves 1 cm along x.
   const Vec3 moved = point_at(b.commands[0]) - point_at(a.commands[0]);
+  std::printf("clicked point moved by (%.3f, %.3f, %.3f) mm\n", 1000 * moved.x(), 1000 * moved.y(), 1000 * moved.z());
   EXPECT_NEAR(moved.x(), 0.01, 0.001);
   EXPECT_NEAR(moved.y(), 0.0, 0.001);
   EXPECT_NEAR(moved.z(), 0.0, 0.001);
@@ -351,6 +352,20 @@ TEST(ArRetrack, BadJournalsAndOutputsAreErrorsNamingTheFileAndUsageExits2) {
   EXPECT_NE(taken.out.find("taken.sqlite exists"), std::string::npos) << taken.out;
   EXPECT_EQ(std::ifstream(dir / "taken.sqlite").rdbuf() ? fs::file_size(dir / "taken.sqlite") : 0u, 4u);
   EXPECT_EQ(run(kTool + " retrack " + (dir / "good.sqlite") + " -o " + (dir / "ok.sqlite")).code, 0);
+  // A rig of another family, a camera file for another image size: not these detections'.
+  auto j = nlohmann::ordered_json::parse(std::ifstream(kRig));
+  j["family"] = "tag25h9";
+  std::ofstream(dir / "tag25h9.json") << j.dump();
+  const ToolRun family = run(kTool + " retrack " + (dir / "good.sqlite") + " -o " + (dir / "f.sqlite") + " --rig " +
+                             (dir / "tag25h9.json"));
+  EXPECT_EQ(family.code, 1);
+  EXPECT_NE(family.out.find("family tag25h9"), std::string::npos) << family.out;
+  const std::string hd = std::string(C3D_SOURCE_DIR) + "/recordings/ar/synthetic_1280x720.yml";
+  const ToolRun size = run(kTool + " retrack " + (dir / "good.sqlite") + " -o " + (dir / "s.sqlite") + " --calib " + hd);
+  EXPECT_EQ(size.code, 1);
+  EXPECT_NE(size.out.find("1280x720 images"), std::string::npos) << size.out;
+  EXPECT_FALSE(fs::exists(dir / "f.sqlite"));
+  EXPECT_FALSE(fs::exists(dir / "s.sqlite"));
   EXPECT_EQ(run(kTool + " retrack " + (dir / "good.sqlite")).code, 2);
   EXPECT_EQ(run(kTool + " retrack -o " + (dir / "y.sqlite")).code, 2);
   EXPECT_EQ(run(kTool + " retrack " + (dir / "good.sqlite") + " -o " + (dir / "z.sqlite") + " --frobnicate").code, 2);
