@@ -9,6 +9,7 @@
 
 #include "ar_test_support.h"
 #include "ar_tool_support.h"
+#include "desktop_key_script.h"
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/exercise_start.h"
 #include "c3d/core/journal/journal_open.h"
@@ -134,6 +135,72 @@ TEST(ArExercise, ARunOnAnExerciseJournalsItsGivenObjectsFirstAndIsGraded) {
     EXPECT_EQ(recommands[i].command, commands[i].command);
     EXPECT_EQ(recommands[i].hash, commands[i].hash);
   }
+  fs::remove_all(dir);
+}
+
+/// An exercise on three points the desktop pen reaches in whole grid steps.
+nlohmann::ordered_json grid_exercise(const std::array<std::array<int, 3>, 3>& cells) {
+  auto j = nlohmann::ordered_json::parse(std::ifstream(kExercise));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec3 p = test::tip_at(cells[i]);
+    j["given"][i]["at"] = {p.x(), p.y(), p.z()};
+  }
+  return j;
+}
+
+/// The status of each task of the one session graded by c3d-grade.
+std::vector<std::string> graded_statuses(const std::string& exercise, const std::string& session,
+                                         const std::string& result) {
+  const auto grade = test::run_tool(std::string(C3D_GRADE_BINARY) + " " + exercise + " " + session + " --json " + result);
+  EXPECT_EQ(grade.code, 0) << grade.out;
+  std::ifstream in(result);
+  const auto j = nlohmann::json::parse(in);
+  std::vector<std::string> out;
+  for (const auto& t : j["sessions"][0]["tasks"]) out.push_back(t["status"].get<std::string>());
+  EXPECT_TRUE(j["sessions"][0]["warnings"].empty()) << j["sessions"][0]["warnings"].dump();
+  return out;
+}
+
+TEST(ArExercise, ADesktopStudentWhoConstructsOnTheGivenPointsIsGradedCorrectAndAWrongLineWrong) {
+  const std::array<std::array<int, 3>, 3> cells{{{-2, 0, 2}, {2, 3, 2}, {0, -3, 4}}};
+  const fs::path dir = fs::temp_directory_path() / ("c3d_ar_desk_exercise_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto exercise = grid_exercise(cells);
+  const std::string exercise_file = (dir / "ex.json").string();
+  std::ofstream(exercise_file) << exercise.dump(1);
+  const auto given = parse_exercise_start(exercise, "ex.json").given;
+
+  // Select two given points (point mode is off: a click picks), then the
+  // 2D menu's line; select three, then its circle.
+  auto student = [&](const std::string& name, const std::array<int, 3>& second) {
+    test::KeyScript s(0.05, given);
+    s.move_to(cells[0]);
+    s.click();
+    s.move_to(second);
+    s.click();
+    s.press_widget("tab:2D");
+    s.press_widget("op:line");
+    for (const auto& c : cells) {
+      s.move_to(c);
+      s.click();
+    }
+    s.press_widget("op:circle");
+    EXPECT_EQ(s.probe().command_count(), 2) << name;  // the probe built the line and the circle
+    const std::string keys = (dir / (name + ".jsonl")).string();
+    std::ofstream(keys) << s.jsonl();
+    const std::string session = (dir / (name + ".sqlite")).string();
+    const auto r = test::run_tool(test::kArTool + " run --desktop --keys " + keys + " --exercise " + exercise_file +
+                                  " --student " + name + " --record " + session);
+    EXPECT_EQ(r.code, 0) << r.out;
+    const auto replay = test::run_tool(std::string(C3D_BINARY) + " replay --verify " + session);
+    EXPECT_EQ(replay.code, 0) << replay.out;
+    return graded_statuses(exercise_file, session, (dir / (name + ".json")).string());
+  };
+  // Constructed on A and B: it follows when the grader moves them.
+  EXPECT_EQ(student("alice", cells[1]), (std::vector<std::string>{"correct", "correct"}));
+  // Through A and C: a line, but not the one asked.
+  EXPECT_EQ(student("bob", cells[2]), (std::vector<std::string>{"wrong", "correct"}));
   fs::remove_all(dir);
 }
 
