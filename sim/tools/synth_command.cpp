@@ -97,6 +97,9 @@ Runner add_synth_command(CLI::App& app) {
   cmd->add_flag("--desktop", s.desktop, "Desktop mode: the keyboard drives a virtual pen and PIP");
   cmd->add_option("--tempo", s.tempo, "Slower (> 1) or faster (< 1) movements (default 1)")
       ->check(CLI::Range(0.2, 5.0));
+  cmd->add_option("--viewing-distance", s.viewing_distance,
+                  "How far the eyes are in front of the scene (m, default 0.75)")
+      ->check(CLI::Range(0.2, 2.0));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   return [opt] {
     if (opt->synth.desktop && (opt->noise || opt->synth.noise.any())) {

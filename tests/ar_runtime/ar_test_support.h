@@ -1,13 +1,21 @@
 #pragma once
 // Shared pieces of the AR runtime's tests: a rig like shared/spec/rig.md's
 // example, a 640x480 camera, poses looking down at the desk, and frames
-// painted by homography (quad_painter.h).
+// painted by homography (quad_painter.h); for the closed loops, a journal in
+// memory, percentiles, the construction compared with a synthesis's, and
+// `c3d replay --verify` of what a session journaled.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -15,6 +23,12 @@
 #include "c3d/ar_runtime/quad_painter.h"
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/tag_scene.h"
+#include "c3d/ar_runtime/ar_records.h"
+#include "c3d/core/construction.h"
+#include "c3d/core/journal/journal_store.h"
+#include "c3d/core/journal/sqlite_journal.h"
+#include "c3d/core/scene_writer.h"
+#include "c3d/core/state_hash.h"
 
 namespace c3d::ar::test {
 
@@ -74,6 +88,78 @@ inline cv::Mat paint_rig(const TagScene& scene, const CameraModel& camera, const
                          const std::map<std::string, Eigen::Isometry3d>& devices,
                          const std::set<std::string>& pressed = {}) {
   return paint_quads(camera, world_from_camera.inverse(), scene.quads(devices, pressed));
+}
+
+/// A journal kept in memory (what a synthesis writes).
+class MemoryWriter final : public journal::JournalWriter {
+ public:
+  void write_header(const journal::SessionHeader& h) override { header = h; }
+  void append(const journal::Record& r) override { records.push_back(r); }
+  void append_checkpoint(const journal::Checkpoint&) override {}
+  void flush() override {}
+  journal::SessionHeader header;
+  std::vector<journal::Record> records;
+};
+
+inline std::vector<journal::Sample> samples_of(const std::vector<journal::Record>& records) {
+  std::vector<journal::Sample> out;
+  for (const auto& r : records)
+    if (const auto* s = std::get_if<journal::Sample>(&r)) out.push_back(*s);
+  return out;
+}
+
+/// The 95th percentile (the value below which 95 % of the others lie).
+inline double p95(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(0.95 * static_cast<double>(v.size() - 1))];
+}
+inline double max_of(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+/// A session's construction against the one a synthesis's commands build:
+/// the same objects (ids, ops, kinds, inputs), points within `tolerance` metres.
+inline void expect_same_construction(const Construction& got_c, const std::vector<journal::CommandRecord>& commands,
+                                     double tolerance) {
+  Construction expected;
+  for (const auto& c : commands) expected.apply(c.command);
+  const auto got = construction_to_json(got_c)["objects"];
+  const auto want = construction_to_json(expected)["objects"];
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k]["id"], want[k]["id"]);
+    EXPECT_EQ(got[k]["op"], want[k]["op"]);
+    EXPECT_EQ(got[k]["kind"], want[k]["kind"]);
+    if (want[k]["kind"] == "point") {
+      auto v = [](const nlohmann::ordered_json& j) { return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); };
+      const Vec3 a = v(got[k]["point"]), b = v(want[k]["point"]);
+      EXPECT_LT((a - b).norm(), tolerance) << got[k].dump() << " vs " << want[k].dump();
+    } else if (want[k].contains("through")) {
+      EXPECT_EQ(got[k]["through"], want[k]["through"]);
+    }
+  }
+}
+
+/// Writes what an AR session journaled (with its header) to a SQLite journal
+/// and runs `c3d replay --verify --hash` on it: every recorded hash must be
+/// reproduced and the replay must end at `construction`'s hash.
+inline void expect_replay_verifies(const Rig& rig, const CameraModel& cam, const std::vector<journal::Record>& journaled,
+                                   const Construction& construction, const std::string& name) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()) + ".sqlite")).string();
+  std::filesystem::remove(path);
+  {
+    journal::SqliteJournalWriter w(path);
+    w.write_header(ar_session_header(rig, cam, "synthetic camera"));
+    for (const auto& r : journaled) w.append(r);
+    w.close();
+  }
+  FILE* p = popen((std::string(C3D_BINARY) + " replay --verify --hash " + path + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  EXPECT_EQ(pclose(p), 0) << out;
+  EXPECT_NE(out.find(state_hash(construction)), std::string::npos) << out;
+  std::filesystem::remove(path);
 }
 
 }  // namespace c3d::ar::test

@@ -27,6 +27,7 @@ void check_options(const SynthOptions& o) {
   if (!(o.rate >= 1 && o.rate <= 2000)) bad("the rate must be 1 to 2000 samples per second");
   if (!(o.users >= 1 && o.users <= 16)) bad("the number of users must be 1 to 16");
   if (!(o.tempo >= 0.2 && o.tempo <= 5)) bad("the tempo must be 0.2 to 5");
+  if (!(o.viewing_distance >= 0.2 && o.viewing_distance <= 2)) bad("the viewing distance must be 0.2 to 2 m");
   const NoiseOptions& n = o.noise;
   if (!(n.position >= 0 && n.position <= 0.01)) bad("position noise must be 0 to 0.01 m");
   if (!(n.rotation >= 0 && n.rotation <= 5)) bad("rotation noise must be 0 to 5 degrees");
@@ -67,17 +68,20 @@ BBox scene_bounds(const Script& script) {
 }
 
 /// The users stand side by side on the scene's -y side (looking along +y),
-/// each holding the PIP in the left hand in front of the chest, clear of the scene.
-std::vector<Body> place_users(const BBox& box, int users) {
+/// `distance` in front of it, each holding the PIP in the left hand in front of
+/// the chest (0.35 m in front of the eyes), clear of the scene at the default
+/// distance. `box.min.y() - 0.4 + (0.75 - distance)` is exactly the former
+/// `box.min.y() - 0.4` at the default, so default sessions keep their bytes.
+std::vector<Body> place_users(const BBox& box, int users, double distance) {
   const Vec3 c = (box.min + box.max) / 2;
   std::vector<Body> bodies;
   for (int k = 0; k < users; ++k) {
     Body b;
     b.user = k;
     const double x = c.x() + (k - (users - 1) / 2.0) * 0.9;
-    b.head = Vec3(x, box.min.y() - 0.75, c.z() + 0.4);
+    b.head = Vec3(x, box.min.y() - distance, c.z() + 0.4);
     b.hand = b.head + Vec3(0.22, 0.15, -0.35);
-    const Vec3 pip(x - 0.28, box.min.y() - 0.4, b.head.z() - 0.4);
+    const Vec3 pip(x - 0.28, box.min.y() - 0.4 + (0.75 - distance), b.head.z() - 0.4);
     b.pip = {pip, detail::panel_facing(pip, b.head)};
     b.tip = b.hand + Vec3(0.0, 0.2, 0.05);
     b.gaze = b.tip;
@@ -120,6 +124,8 @@ ordered_json header_fields(const Script& script, const SynthOptions& o) {
         {"hash_drag_moves", io.hash_drag_moves},
         {"first_seq", io.first_seq}}},
   };
+  // Only when changed, so that sessions at the default keep their bytes.
+  if (o.viewing_distance != SynthOptions().viewing_distance) fields["viewing_distance"] = o.viewing_distance;
   if (o.header_extra.is_object())
     for (auto it = o.header_extra.begin(); it != o.header_extra.end(); ++it)
       if (!fields.contains(it.key())) fields[it.key()] = it.value();
@@ -159,7 +165,7 @@ SynthResult synthesize(const Script& script, const SynthOptions& options,
   Construction construction;
   interaction::InteractionLayer layer(construction, options.interaction);
   detail::Performer performer(layer, options, out,
-                              place_users(scene_bounds(script), options.users));
+                              place_users(scene_bounds(script), options.users, options.viewing_distance));
   detail::Student student(performer, options);
 
   // Everyone's devices are seen first; then the script, a command at a time.

@@ -81,6 +81,11 @@ struct SynthOptions {
   bool desktop = false;
   /// Slower (> 1) or faster (< 1) movements than a typical student.
   double tempo = 1.0;
+  /// How far the eyes are in front of the scene's box (metres, horizontally,
+  /// 0.2 to 2); the pen hand and the PIP keep their places relative to the
+  /// eyes. At the default the head is 0.6-0.9 m from what it looks at; an
+  /// HMD camera filming at about half a metre wants 0.3.
+  double viewing_distance = 0.75;
   /// The interaction layer's options (also used when the session is replayed).
   interaction::InteractionOptions interaction;
   /// More header fields (session.md's optional "student" and "exercise",
