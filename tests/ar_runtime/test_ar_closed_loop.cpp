@@ -77,13 +77,10 @@ TEST(ArClosedLoop, SyntheticVideoOfASessionGivesItsPosesAndItsConstruction) {
   EXPECT_GT(raw_mm.size(), static_cast<std::size_t>(1.8 * frames));
   EXPECT_LT(p95(raw_mm), 2.0);
   EXPECT_LT(p95(raw_deg), 1.0);
-  // Every raw pose, not only 95 %: the worst frames are now three pen tags
-  // seen at 40-70 degrees with 700-2000 px2 each, whose corners are off by
-  // 0.3-0.5 px RMS even at the true pose; 11 cm from the tags to the tip
-  // that is up to 2.3 mm (dropping the grazing tags was tried: p95 worse,
-  // max no better). A tag cut by the image border (once 10.5 mm) is no
-  // longer used (RigPoseOptions::border_margin_px).
-  EXPECT_LT(max_mm, 2.5);
+  // Every raw pose, not only 95 %: a tag cut by the image border (once
+  // 10.5 mm) is not used, and corners are weighted by their edges' lengths
+  // (grazing pen tags once gave 2.3 mm; now 1.4 mm).
+  EXPECT_LT(max_mm, 2.0);
   EXPECT_LT(max_deg, 1.0);
   EXPECT_GT(rest_poses, frames / 2);
   EXPECT_LT(rest_mm, 2.0);
