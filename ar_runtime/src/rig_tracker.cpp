@@ -108,9 +108,11 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
     if (!p) continue;
     DeviceTrack track;
     track.device = d.name;
-    // Raw device pose from the raw camera pose: the filters act on each rig once.
+    // The device's own filter smooths its raw world pose. (Smoothing the
+    // filtered camera pose times the device's would make a device at rest
+    // follow the camera filter's lag whenever the head turns: 2-3 cm.)
     track.raw_world_from_device = *out.raw_world_from_camera * p->camera_from_rig;
-    track.world_from_device = smooth(s, *out.world_from_camera * p->camera_from_rig, t);
+    track.world_from_device = smooth(s, track.raw_world_from_device, t);
     track.tags = p->tags;
     track.rms_px = p->rms_px;
     if (d.button_tag) {

@@ -20,7 +20,6 @@
 #include "ar_test_support.h"
 #include "c3d/ar_runtime/ar_session.h"
 #include "c3d/ar_runtime/device_trajectory.h"
-#include "c3d/ar_runtime/one_euro_filter.h"
 #include "c3d/ar_runtime/synthetic_camera.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/sim/synth/synthesize.h"
@@ -94,25 +93,16 @@ TEST(ArClosedLoopHmd, HeadCameraVideoOfASessionGivesItsPosesAndItsConstruction) 
   co.follow_device = "hmd0";
   SyntheticCamera camera(rig, cam, co);
 
-  // A moving camera (static_camera off). Unfiltered (`c3d-ar run --no-filter`):
-  // the tracker filters a device's world pose on the *filtered* camera pose,
-  // so a turning head drags world-fixed devices by the camera filter's lag
-  // (measured below: "as filtered today"); the journaled session would then
-  // miss the script's commands. Both filterings are measured here on the
-  // raw poses with the tracker's own One Euro parameters.
+  // A moving camera (static_camera off), the tracker's default filters: the
+  // journaled session is what a class would get.
   TrackerOptions to;
-  to.filter = false;
   RigTracker tracker(rig, cam, to);
   Construction construction;
   std::vector<journal::Record> journaled;
   ArSession ar(tracker, construction, [&](const journal::Record& r) { journaled.push_back(r); });
   const double fps = 20;
   const int frames = static_cast<int>(truth.end_time() * fps);
-  Errors head, pen, pip, today_at_rest, on_raw_at_rest;
-  const TrackerOptions defaults;
-  auto filter = [&] { return PoseFilter(defaults.position_filter, defaults.rotation_filter); };
-  PoseFilter camera_filter = filter();
-  std::map<std::string, PoseFilter> today, on_raw;
+  Errors head, pen, pip, at_rest;
   int board_frames = 0;
   double near = 1e9, far = 0;  // camera to the pen's tip and the PIP's centre
   for (int i = 0; i < frames; ++i) {
@@ -122,14 +112,13 @@ TEST(ArClosedLoopHmd, HeadCameraVideoOfASessionGivesItsPosesAndItsConstruction) 
     const auto out = ar.process_frame(Frame{*image, t, i});
     const auto true_camera = camera.camera_pose_at(truth, t);
     ASSERT_TRUE(true_camera.has_value());
-    // (a) The head's samples (the camera's pose, HMD convention) against the session's hmd0.
-    const auto hmd = truth.pose_at("hmd0", t);
-    for (const auto& s : out.samples)
-      if (s.device == rig.camera_device && hmd) head.add(pose_of(s), *hmd, i);
     if (!out.tracked.world_visible) continue;
     ++board_frames;
-    const Eigen::Isometry3d raw_camera = *out.tracked.raw_world_from_camera;
-    const Eigen::Isometry3d filtered_camera = camera_filter.filter(raw_camera, t);
+    // (a) The head: the raw camera pose in the HMD convention of its samples
+    // against the session's hmd0 (the head hardly ever rests, so the
+    // filtered samples lag it by design).
+    if (const auto hmd = truth.pose_at("hmd0", t))
+      head.add(pose_of(camera_sample(rig.camera_device, *out.tracked.raw_world_from_camera, t)), *hmd, i);
     // (b) Pen and PIP in the world frame.
     for (const auto& d : out.tracked.devices) {
       const auto expected = truth.pose_at(d.device, t);
@@ -140,29 +129,23 @@ TEST(ArClosedLoopHmd, HeadCameraVideoOfASessionGivesItsPosesAndItsConstruction) 
       far = std::max(far, distance);
       (d.device == "pen0" ? pen : pip)
           .add(d.raw_world_from_device, *expected, i, tags_note(d.tags, d.rms_px, distance));
-      const Eigen::Isometry3d camera_from_device = raw_camera.inverse() * d.raw_world_from_device;
-      const auto as_today = today.try_emplace(d.device, filter()).first->second.filter(filtered_camera * camera_from_device, t);
-      const auto as_on_raw = on_raw.try_emplace(d.device, filter()).first->second.filter(d.raw_world_from_device, t);
-      // At rest for 0.2 s a filter has caught up.
-      if (before && (before->translation() - expected->translation()).norm() < 1e-4) {
-        today_at_rest.add(as_today, *expected, i, d.device);
-        on_raw_at_rest.add(as_on_raw, *expected, i, d.device);
-      }
+      // At rest for 0.2 s the device's filter has caught up, even while the head turns.
+      if (before && (before->translation() - expected->translation()).norm() < 1e-4)
+        at_rest.add(d.world_from_device, *expected, i, d.device);
     }
   }
   std::printf("HMD closed loop: %d frames at %.0f fps, board in %d, pen and PIP %.2f-%.2f m from the camera\n", frames,
               fps, board_frames, near, far);
-  head.print("hmd0 samples (raw)");
+  head.print("hmd0 (raw camera pose)");
   pen.print("pen (raw)");
   pip.print("PIP (raw)");
-  today_at_rest.print("at rest, as filtered today");
-  on_raw_at_rest.print("at rest, filtered on raw");
+  at_rest.print("pen and PIP at rest (filtered)");
 
   // The board gives the camera's pose in nearly every frame (a frame whose
   // fit is pulled over 2 px RMS by a tag half hidden by the PIP is rejected).
   EXPECT_GE(board_frames, frames - frames / 50);
   EXPECT_GT(pen.mm.size() + pip.mm.size(), static_cast<std::size_t>(1.8 * frames));
-  for (const Errors* e : {&head, &pen, &pip, &on_raw_at_rest}) {
+  for (const Errors* e : {&head, &pen, &pip, &at_rest}) {
     EXPECT_LT(test::p95(e->mm), 2.0);
     EXPECT_LT(test::p95(e->deg), 1.0);
   }
@@ -171,7 +154,7 @@ TEST(ArClosedLoopHmd, HeadCameraVideoOfASessionGivesItsPosesAndItsConstruction) 
   // frames where a board tag is cut by the image border a few pixels outside
   // it, or half hidden by the PIP or the pen, have corners 2-9 px off even at
   // the true pose (docs/ar.md).
-  for (const Errors* e : {&pen, &pip, &on_raw_at_rest}) {
+  for (const Errors* e : {&pen, &pip, &at_rest}) {
     EXPECT_LT(test::max_of(e->mm), 2.0);
     EXPECT_LT(test::max_of(e->deg), 1.0);
   }

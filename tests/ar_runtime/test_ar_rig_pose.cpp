@@ -176,5 +176,27 @@ TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {
   EXPECT_GT(poses, 300);  // the real detections among them gave poses (611 of 4500 rig fits)
 }
 
+TEST(ArRigPose, ADeviceAtRestStaysPutWhileTheHeadCameraTurns) {
+  // Video see-through: the camera turns quickly (the head), the pen lies
+  // still. Its filtered world pose must not take on the camera filter's lag.
+  Views v;
+  RigTracker tracker(v.rig, v.cam);  // moving camera, filters on
+  const Eigen::Isometry3d pen = pose({-0.12, 0.05, 0.06}, 25);
+  double worst_mm = 0, worst_deg = 0;
+  for (int i = 0; i < 30; ++i) {
+    // 0.3 m per second sideways while turning 40 degrees per second.
+    const double t = i / 30.0;
+    const auto world_from_camera = look_at({-0.05 + 0.3 * t, -0.38, 0.33}, {0.0, -0.03 + 0.05 * t, 0});
+    const auto f = tracker.process(test::paint_rig(v.scene, v.cam, world_from_camera, {{"pen0", pen}}), i, t);
+    for (const auto& d : f.devices) {
+      if (d.device != "pen0" || i < 3) continue;
+      worst_mm = std::max(worst_mm, 1000 * (d.world_from_device.translation() - pen.translation()).norm());
+      worst_deg = std::max(worst_deg, test::angle_deg(d.world_from_device.linear(), pen.linear()));
+    }
+  }
+  EXPECT_LT(worst_mm, 2.0);
+  EXPECT_LT(worst_deg, 1.0);
+}
+
 }  // namespace
 }  // namespace c3d::ar
