@@ -1,5 +1,6 @@
 #include "c3d/ar_runtime/rig_pose.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -86,6 +87,44 @@ double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::
   return std::sqrt(sum / static_cast<double>(projected.size()));
 }
 
+/// RMS reprojection error (pixels) of each tag's four corners.
+std::vector<double> tag_rms(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+  cv::Mat rvec, tvec;
+  to_rvec_tvec(T, rvec, tvec);
+  std::vector<cv::Point2d> projected;
+  cv::projectPoints(c.object, rvec, tvec, cv::Mat(camera.camera_matrix()), camera.distortion_mat(), projected);
+  std::vector<double> out(c.ids.size(), 0);
+  for (std::size_t i = 0; i < projected.size(); ++i) {
+    const cv::Point2d d = projected[i] - c.image[i];
+    out[i / 4] += d.dot(d) / 4;
+  }
+  for (double& v : out) v = std::sqrt(v);
+  return out;
+}
+
+void drop_tag(Correspondences& c, std::size_t k) {
+  const auto at = static_cast<std::ptrdiff_t>(4 * k);
+  c.object.erase(c.object.begin() + at, c.object.begin() + at + 4);
+  c.image.erase(c.image.begin() + at, c.image.begin() + at + 4);
+  c.ids.erase(c.ids.begin() + static_cast<std::ptrdiff_t>(k));
+  c.tags.erase(c.tags.begin() + static_cast<std::ptrdiff_t>(k));
+  c.detections.erase(c.detections.begin() + static_cast<std::ptrdiff_t>(k));
+}
+
+/// The weighted refinement (weighted_pose_refinement.h) of `T` on all of c's corners.
+bool refine(const Correspondences& c, const CameraModel& camera, Eigen::Isometry3d& T) {
+  WeightedCorners wc;
+  wc.object = c.object;
+  wc.image = c.image;
+  for (const TagDetection* d : c.detections)
+    for (const auto& w : corner_information(d->corners)) wc.information.push_back(w);
+  cv::Mat rvec, tvec;
+  to_rvec_tvec(T, rvec, tvec);
+  if (!refine_pose_weighted(wc, camera.camera_matrix(), camera.distortion_mat(), rvec, tvec)) return false;
+  T = to_isometry(rvec, tvec);
+  return true;
+}
+
 }  // namespace
 
 double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
@@ -128,17 +167,18 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
   }
   if (!std::isfinite(best_rms)) return std::nullopt;
   if (options.refine) {
-    cv::Mat rvec, tvec;
-    to_rvec_tvec(best, rvec, tvec);
-    WeightedCorners wc;
-    wc.object = c.object;
-    wc.image = c.image;
-    for (const TagDetection* d : c.detections)
-      for (const auto& w : corner_information(d->corners)) wc.information.push_back(w);
-    if (refine_pose_weighted(wc, camera.camera_matrix(), dist, rvec, tvec)) {
-      best = to_isometry(rvec, tvec);
-      best_rms = rms_of(c, camera, best);
+    refine(c, camera, best);
+    // A tag the detector decoded with a wrong corner (half hidden by the PIP
+    // or the pen, which then gives one of its edges) does not fit the others:
+    // drop the worst such tag and fit again, while more than one is left.
+    while (c.ids.size() > 1) {
+      const auto per_tag = tag_rms(c, camera, best);
+      const auto worst = static_cast<std::size_t>(std::max_element(per_tag.begin(), per_tag.end()) - per_tag.begin());
+      if (per_tag[worst] <= options.outlier_tag_rms_px) break;
+      drop_tag(c, worst);
+      refine(c, camera, best);
     }
+    best_rms = rms_of(c, camera, best);
   }
   if (best_rms > options.max_rms_px) return std::nullopt;
   RigPose pose;

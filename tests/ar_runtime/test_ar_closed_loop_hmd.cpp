@@ -141,25 +141,21 @@ TEST(ArClosedLoopHmd, HeadCameraVideoOfASessionGivesItsPosesAndItsConstruction) 
   pip.print("PIP (raw)");
   at_rest.print("pen and PIP at rest (filtered)");
 
-  // The board gives the camera's pose in nearly every frame (a frame whose
-  // fit is pulled over 2 px RMS by a tag half hidden by the PIP is rejected).
+  // The board gives the camera's pose in nearly every frame.
   EXPECT_GE(board_frames, frames - frames / 50);
   EXPECT_GT(pen.mm.size() + pip.mm.size(), static_cast<std::size_t>(1.8 * frames));
   for (const Errors* e : {&head, &pen, &pip, &at_rest}) {
     EXPECT_LT(test::p95(e->mm), 2.0);
     EXPECT_LT(test::p95(e->deg), 1.0);
   }
-  // Every pose, not only 95 %: pen, PIP and the filtered poses at rest
-  // within the 2 mm and 1 degree. The head's worst position is 2.3 mm:
-  // frames where a board tag is cut by the image border a few pixels outside
-  // it, or half hidden by the PIP or the pen, have corners 2-9 px off even at
-  // the true pose (docs/ar.md).
-  for (const Errors* e : {&pen, &pip, &at_rest}) {
+  // Every pose, not only 95 %, the head's too: a board tag half hidden by
+  // the PIP is decoded on the panel's edge with corners 4 px off; it is
+  // dropped as an outlier (RigPoseOptions::outlier_tag_rms_px; the head's
+  // worst frame was 2.3 mm before, and 3 frames had no board pose).
+  for (const Errors* e : {&head, &pen, &pip, &at_rest}) {
     EXPECT_LT(test::max_of(e->mm), 2.0);
     EXPECT_LT(test::max_of(e->deg), 1.0);
   }
-  EXPECT_LT(test::max_of(head.mm), 3.0);
-  EXPECT_LT(test::max_of(head.deg), 1.0);
 
   // (c) The construction: the same commands (ops and inputs), the points within 2 mm.
   ASSERT_EQ(ar.layer().command_count(), static_cast<int64_t>(synth.commands));
@@ -223,7 +219,7 @@ TEST(ArClosedLoopHmd, SynthVideoFollowingTheHeadIsTrackedByRun) {
   EXPECT_EQ(static_cast<int>(head.mm.size()), n);
   EXPECT_LT(test::p95(head.mm), 2.0);
   EXPECT_LT(test::p95(head.deg), 1.0);
-  EXPECT_LT(test::max_of(head.mm), 3.0);
+  EXPECT_LT(test::max_of(head.mm), 2.0);
   EXPECT_LT(test::max_of(head.deg), 1.0);
   fs::remove_all(dir);
 }

@@ -1,5 +1,6 @@
 // Rig poses from painted frames: the whole board, partial views (tags cut
 // off or covered), the pen and the PIP in the world frame.
+#include <limits>
 #include <random>
 
 #include "ar_test_support.h"
@@ -81,10 +82,15 @@ TEST(ArRigPose, ATagWithACornerOutsideTheImageIsNotUsed) {
   EXPECT_EQ(p->tags, (std::vector<int>{1, 2, 3}));
   const Eigen::Isometry3d got = p->camera_from_rig.inverse();
   EXPECT_LT((got.translation() - world_from_camera.translation()).norm(), 0.001);
-  // Without the border check the bad corner spoils the whole board's fit
-  // (here beyond max_rms_px: no pose at all).
+  // Without the border check the tag fits worst and is dropped as an outlier;
+  // without that too, the bad corner spoils the whole board's fit (here
+  // beyond max_rms_px: no pose at all).
   RigPoseOptions o;
   o.border_margin_px = -1e9;
+  const auto dropped = estimate_rig_pose(v.rig.world, ds, v.cam, o);
+  ASSERT_TRUE(dropped.has_value());
+  EXPECT_EQ(dropped->tags, (std::vector<int>{1, 2, 3}));
+  o.outlier_tag_rms_px = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(estimate_rig_pose(v.rig.world, ds, v.cam, o).has_value());
 }
 
@@ -107,13 +113,22 @@ TEST(ArRigPose, PenTipAndPipInTheWorldFrame) {
   }
 }
 
-TEST(ArRigPose, RejectsAPoseThatDoesNotFitTheCorners) {
+TEST(ArRigPose, ATagThatFitsNoPoseWithTheOthersIsDroppedOrThePoseRejected) {
   Views v;
-  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, look_at({0, -0.3, 0.35}, {0, 0, 0}), {}));
-  // A rig that claims tag 1 is where tag 0 is: no pose fits all corners.
+  const auto world_from_camera = look_at({0, -0.3, 0.35}, {0, 0, 0});
+  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  // A rig that claims tag 1 overlaps tag 0: no pose fits all corners.
   std::vector<RigTag> wrong = v.rig.world;
   wrong[1].center = wrong[0].center + Vec3(0.03, 0, 0);
-  EXPECT_FALSE(estimate_rig_pose(wrong, ds, v.cam).has_value());
+  // The misfit tag is dropped and the other three give the pose...
+  const auto p = estimate_rig_pose(wrong, ds, v.cam);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->tags, (std::vector<int>{0, 2, 3}));
+  EXPECT_LT((p->camera_from_rig.inverse().translation() - world_from_camera.translation()).norm(), 0.001);
+  // ... and without dropping, no pose fits within max_rms_px.
+  RigPoseOptions o;
+  o.outlier_tag_rms_px = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(estimate_rig_pose(wrong, ds, v.cam, o).has_value());
 }
 
 TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {

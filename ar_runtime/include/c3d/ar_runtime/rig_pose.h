@@ -6,7 +6,8 @@
 // Levenberg-Marquardt on all of them, each corner weighted by the lengths of
 // its two edges in the image (weighted_pose_refinement.h): a tag seen at a
 // grazing angle counts less across its short edges. On the closed loop that
-// took the worst pen pose from 2.31 mm to 1.38 mm.
+// took the worst pen pose from 2.31 mm to 1.38 mm. A tag that still does not
+// fit (outlier_tag_rms_px) is dropped and the rest fitted again.
 #include <optional>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct RigPoseOptions {
   /// A tag with a corner closer than this to the image border (or outside
   /// it) is not used: it is cut by the border and its corners are biased.
   double border_margin_px = 2.0;
+  /// After the refinement, a tag whose own corners' RMS error exceeds this
+  /// (pixels) is dropped and the rest fitted again (the worst first, while
+  /// more than one tag is left): a tag partly hidden is still decoded, on a
+  /// wrong edge.
+  double outlier_tag_rms_px = 1.0;
 };
 
 struct RigPose {
