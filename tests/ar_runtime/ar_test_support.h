@@ -19,6 +19,7 @@
 
 #include <Eigen/Geometry>
 
+#include "c3d/ar_runtime/calibration.h"
 #include "c3d/ar_runtime/camera_model.h"
 #include "c3d/ar_runtime/quad_painter.h"
 #include "c3d/ar_runtime/rig.h"
@@ -160,6 +161,25 @@ inline void expect_replay_verifies(const Rig& rig, const CameraModel& cam, const
   EXPECT_EQ(pclose(p), 0) << out;
   EXPECT_NE(out.find(state_hash(construction)), std::string::npos) << out;
   std::filesystem::remove(path);
+}
+
+/// Views of a chessboard in z = 0 from cameras around it.
+inline std::vector<cv::Mat> chessboard_views(const CameraModel& ideal, const ChessboardSpec& spec) {
+  const cv::Mat tex = chessboard_texture(spec, 20);
+  const double w = spec.square * (spec.inner_corners.width + 3), h = spec.square * (spec.inner_corners.height + 3);
+  TexturedQuad board{tex, {Vec3(-w / 2, h / 2, 0), Vec3(w / 2, h / 2, 0), Vec3(w / 2, -h / 2, 0), Vec3(-w / 2, -h / 2, 0)}};
+  const std::vector<std::pair<Vec3, Vec3>> eyes{
+      {{0, -0.05, 0.45}, {0, 0, 0}},     {{0.2, -0.2, 0.35}, {0.02, 0, 0}}, {{-0.2, -0.15, 0.35}, {0, 0.02, 0}},
+      {{0.05, 0.25, 0.35}, {0, 0, 0}},   {{-0.25, 0.1, 0.3}, {0, -0.02, 0}}, {{0.25, 0.05, 0.32}, {0, 0, 0}},
+      {{0.0, -0.3, 0.3}, {0.03, 0.03, 0}}, {{0.1, 0.1, 0.4}, {-0.03, 0, 0}}};
+  std::vector<cv::Mat> out;
+  for (const auto& [eye, target] : eyes) {
+    PaintOptions o;
+    o.gray = true;
+    o.background = cv::Scalar(128, 128, 128);
+    out.push_back(paint_quads(ideal, look_at(eye, target, Vec3::UnitY()).inverse(), {board}, o));
+  }
+  return out;
 }
 
 }  // namespace c3d::ar::test

@@ -10,49 +10,11 @@
 #include "ar_test_support.h"
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/calibration.h"
+#include "c3d/ar_runtime/webcam_effects.h"
 
 namespace c3d::ar {
 namespace {
 
-using test::look_at;
-
-/// Views of a chessboard in z = 0 from cameras around it.
-std::vector<cv::Mat> chessboard_views(const CameraModel& ideal, const ChessboardSpec& spec) {
-  const cv::Mat tex = chessboard_texture(spec, 20);
-  const double w = spec.square * (spec.inner_corners.width + 3), h = spec.square * (spec.inner_corners.height + 3);
-  TexturedQuad board{tex, {Vec3(-w / 2, h / 2, 0), Vec3(w / 2, h / 2, 0), Vec3(w / 2, -h / 2, 0), Vec3(-w / 2, -h / 2, 0)}};
-  const std::vector<std::pair<Vec3, Vec3>> eyes{
-      {{0, -0.05, 0.45}, {0, 0, 0}},     {{0.2, -0.2, 0.35}, {0.02, 0, 0}}, {{-0.2, -0.15, 0.35}, {0, 0.02, 0}},
-      {{0.05, 0.25, 0.35}, {0, 0, 0}},   {{-0.25, 0.1, 0.3}, {0, -0.02, 0}}, {{0.25, 0.05, 0.32}, {0, 0, 0}},
-      {{0.0, -0.3, 0.3}, {0.03, 0.03, 0}}, {{0.1, 0.1, 0.4}, {-0.03, 0, 0}}};
-  std::vector<cv::Mat> out;
-  for (const auto& [eye, target] : eyes) {
-    PaintOptions o;
-    o.gray = true;
-    o.background = cv::Scalar(128, 128, 128);
-    out.push_back(paint_quads(ideal, look_at(eye, target, Vec3::UnitY()).inverse(), {board}, o));
-  }
-  return out;
-}
-
-/// The image a lens with `distorted`'s coefficients makes of an ideal image.
-cv::Mat distort(const cv::Mat& ideal_image, const CameraModel& distorted) {
-  std::vector<cv::Point2f> pixels;
-  for (int y = 0; y < distorted.height; ++y)
-    for (int x = 0; x < distorted.width; ++x) pixels.emplace_back(static_cast<float>(x), static_cast<float>(y));
-  std::vector<cv::Point2f> ideal;
-  cv::undistortPoints(pixels, ideal, cv::Mat(distorted.camera_matrix()), distorted.distortion_mat(), cv::noArray(),
-                      cv::Mat(distorted.camera_matrix()));
-  cv::Mat mx(distorted.height, distorted.width, CV_32F), my(distorted.height, distorted.width, CV_32F);
-  for (int y = 0; y < distorted.height; ++y)
-    for (int x = 0; x < distorted.width; ++x) {
-      mx.at<float>(y, x) = ideal[y * distorted.width + x].x;
-      my.at<float>(y, x) = ideal[y * distorted.width + x].y;
-    }
-  cv::Mat out;
-  cv::remap(ideal_image, out, mx, my, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  return out;
-}
 
 std::vector<std::string> names_of(std::size_t n) {
   std::vector<std::string> names;
@@ -63,7 +25,7 @@ std::vector<std::string> names_of(std::size_t n) {
 TEST(ArCalibration, RecoversTheIntrinsicsOfAnIdealCamera) {
   const CameraModel truth = CameraModel::pinhole(640, 480, 560, 560, 322.5, 236.0);
   const ChessboardSpec spec;
-  const auto views = chessboard_views(truth, spec);
+  const auto views = test::chessboard_views(truth, spec);
   const CalibrationResult r = calibrate_chessboard(views, names_of(views.size()), spec);
   EXPECT_EQ(r.used.size(), views.size());
   EXPECT_NEAR(r.camera.fx, truth.fx, 0.005 * truth.fx);
@@ -82,7 +44,8 @@ TEST(ArCalibration, RecoversRadialDistortion) {
   CameraModel ideal = truth;
   ideal.distortion = {};
   std::vector<cv::Mat> views;
-  for (const auto& v : chessboard_views(ideal, spec)) views.push_back(distort(v, truth));
+  WebcamSimulator lens(truth, ideal, {});  // the distortion alone
+  for (std::size_t i = 0; const auto& v : test::chessboard_views(ideal, spec)) views.push_back(lens.apply(v, i++));
   const CalibrationResult r = calibrate_chessboard(views, names_of(views.size()), spec);
   EXPECT_NEAR(r.camera.fx, truth.fx, 0.01 * truth.fx);
   EXPECT_NEAR(r.camera.cx, truth.cx, 3.0);

@@ -1,8 +1,9 @@
 // The closed loop through a simulated webcam: the table camera of
 // test_ar_closed_loop.cpp, but a 720p webcam with barrel distortion, blur,
-// sensor noise and MJPG-like JPEG compression (webcam_effects.h), tracked
-// with its calibration. What a class's USB webcam gives, as near as can be
-// without one.
+// sensor noise and MJPG-like JPEG compression (webcam_effects.h), calibrated
+// from chessboard shots through the same webcam (calibrate_chessboard, as
+// `c3d-ar calibrate` does) and tracked with that calibration. What a class's
+// USB webcam gives, as near as can be without one.
 #include <cstdio>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 
 #include "ar_test_support.h"
 #include "c3d/ar_runtime/ar_session.h"
+#include "c3d/ar_runtime/calibration.h"
 #include "c3d/ar_runtime/device_trajectory.h"
 #include "c3d/ar_runtime/synthetic_camera.h"
 #include "c3d/ar_runtime/webcam_effects.h"
@@ -75,6 +77,30 @@ TEST(ArWebcamEffects, NoiseAndCompressionAreTheSameBytesForTheSameFrame) {
   EXPECT_LT(dev[0], 2.5);
 }
 
+/// A teacher's calibration shots, as docs/ar.md asks: the board (30 x 22.5
+/// cm) at 0.45-0.6 m, tilted, and seen in every part of the image, its
+/// corners included (a board only in the middle leaves k2 to guesswork
+/// where the table scene is).
+std::vector<cv::Mat> calibration_shots(const CameraModel& ideal, const ChessboardSpec& spec) {
+  const cv::Mat tex = chessboard_texture(spec, 20);
+  const double w = spec.square * (spec.inner_corners.width + 3), h = spec.square * (spec.inner_corners.height + 3);
+  const TexturedQuad board{tex, {Vec3(-w / 2, h / 2, 0), Vec3(w / 2, h / 2, 0), Vec3(w / 2, -h / 2, 0),
+                                 Vec3(-w / 2, -h / 2, 0)}};
+  std::vector<cv::Mat> out;
+  for (int i = 0; i < 18; ++i) {
+    const double ax = (i % 3 - 1) * 17.0, ay = ((i / 3) % 3 - 1) * 11.0;  // where the board appears (degrees)
+    const double tilt = (i < 9 ? 20.0 : -25.0) * M_PI / 180, distance = i < 9 ? 0.5 : 0.58;
+    const Vec3 eye(distance * std::sin(tilt), -0.1 * std::sin(tilt), distance * std::cos(tilt));
+    Eigen::Isometry3d camera = test::look_at(eye, Vec3::Zero(), Vec3::UnitY());
+    camera.linear() = camera.linear() * Eigen::AngleAxisd(ay * M_PI / 180, Vec3::UnitX()).toRotationMatrix() *
+                      Eigen::AngleAxisd(-ax * M_PI / 180, Vec3::UnitY()).toRotationMatrix();
+    PaintOptions o;
+    o.background = cv::Scalar(128, 128, 128);
+    out.push_back(paint_quads(ideal, camera.inverse(), {board}, o));
+  }
+  return out;
+}
+
 const char* kScript = R"({"op": "point", "id": "A", "at": [-0.06, 0.02, 0.08]}
 {"op": "point", "id": "B", "at": [0.06, 0.0, 0.1]}
 {"op": "point", "id": "C", "at": [0.0, 0.08, 0.06]}
@@ -98,9 +124,27 @@ TEST(ArClosedLoopWebcam, ADistortedNoisyCompressedWebcamStillGivesThePosesAndThe
   SyntheticCamera camera(rig, ideal, co);
   WebcamSimulator lens(real, ideal, webcam_effects());
 
+  // The teacher's calibration: a chessboard filmed by the same webcam.
+  const ChessboardSpec spec;
+  std::vector<cv::Mat> shots;
+  std::vector<std::string> names;
+  for (const auto& v : calibration_shots(ideal, spec)) {
+    names.push_back("shot" + std::to_string(shots.size()));
+    shots.push_back(lens.apply(v, 1000 + static_cast<int64_t>(shots.size())));
+  }
+  const CalibrationResult calibration = calibrate_chessboard(shots, names, spec);
+  ASSERT_EQ(calibration.used.size(), shots.size());
+  const CameraModel calibrated = calibration.camera;
+  EXPECT_NEAR(calibrated.fx, real.fx, 0.005 * real.fx);
+  EXPECT_NEAR(calibrated.distortion[0], real.distortion[0], 0.01);
+  EXPECT_LT(*calibrated.avg_reprojection_error, 0.3);
+  std::printf("webcam calibration: fx %.1f (true %.1f), cx %.1f (%.1f), k1 %.3f (%.3f), RMS %.2f px\n",
+              calibrated.fx, real.fx, calibrated.cx, real.cx, calibrated.distortion[0], real.distortion[0],
+              *calibrated.avg_reprojection_error);
+
   TrackerOptions to;
   to.static_camera = true;
-  RigTracker tracker(rig, real, to);
+  RigTracker tracker(rig, calibrated, to);
   Construction construction;
   std::vector<journal::Record> journaled;
   ArSession ar(tracker, construction, [&](const journal::Record& r) { journaled.push_back(r); });
@@ -125,13 +169,14 @@ TEST(ArClosedLoopWebcam, ADistortedNoisyCompressedWebcamStillGivesThePosesAndThe
   EXPECT_GT(raw_mm.size(), static_cast<std::size_t>(1.6 * frames));
   EXPECT_LT(test::p95(raw_mm), 2.0);
   EXPECT_LT(test::p95(raw_deg), 1.0);
-  // The worst frame is 1.94 mm, 0.71 deg (the ideal camera's 1.33 mm): the
-  // bound leaves room for another machine's JPEG library.
-  EXPECT_LT(test::max_of(raw_mm), 2.5);
+  // Every frame too (worst 1.44 mm, 0.68 deg; with the true camera model
+  // instead of the calibration 1.94 mm; a calibration with the board only in
+  // the middle of the image gave 5.8 mm, 3.5 deg).
+  EXPECT_LT(test::max_of(raw_mm), 2.0);
   EXPECT_LT(test::max_of(raw_deg), 1.0);
   ASSERT_EQ(ar.layer().command_count(), static_cast<int64_t>(synth.commands));
   test::expect_same_construction(construction, synth.command_records, 0.002);
-  test::expect_replay_verifies(rig, real, journaled, construction, "c3d_ar_closed_loop_webcam");
+  test::expect_replay_verifies(rig, calibrated, journaled, construction, "c3d_ar_closed_loop_webcam");
 }
 
 }  // namespace
