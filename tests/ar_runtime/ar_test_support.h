@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -143,8 +144,10 @@ inline void expect_same_construction(const Construction& got_c, const std::vecto
 /// Writes what an AR session journaled (with its header) to a SQLite journal
 /// and runs `c3d replay --verify --hash` on it: every recorded hash must be
 /// reproduced and the replay must end at `construction`'s hash.
+/// `also` runs on the journal's path before it is removed (to grade it, say).
 inline void expect_replay_verifies(const Rig& rig, const CameraModel& cam, const std::vector<journal::Record>& journaled,
-                                   const Construction& construction, const std::string& name) {
+                                   const Construction& construction, const std::string& name,
+                                   const std::function<void(const std::string&)>& also = {}) {
   const std::string path =
       (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()) + ".sqlite")).string();
   std::filesystem::remove(path);
@@ -160,6 +163,7 @@ inline void expect_replay_verifies(const Rig& rig, const CameraModel& cam, const
   while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
   EXPECT_EQ(pclose(p), 0) << out;
   EXPECT_NE(out.find(state_hash(construction)), std::string::npos) << out;
+  if (also) also(path);
   std::filesystem::remove(path);
 }
 

@@ -5,6 +5,9 @@
 // metre) and the script's construction.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "ar_test_support.h"
@@ -92,7 +95,24 @@ TEST(ArClosedLoop, SyntheticVideoOfASessionGivesItsPosesAndItsConstruction) {
 
   // The session journals and replays like any other: `c3d replay --verify`
   // reproduces every recorded hash and ends at this construction's.
-  test::expect_replay_verifies(rig, cam, journaled, construction, "c3d_ar_closed_loop");
+  // And grades like any other: the pen's first three points are the desk
+  // exercise's given A, B and C (mapped by creation order, moved back to
+  // their given places), its line through A and B is constructed, so it
+  // follows when the grader moves them; the circle was never made.
+  test::expect_replay_verifies(rig, cam, journaled, construction, "c3d_ar_closed_loop", [](const std::string& path) {
+    const std::string exercise = std::string(C3D_SOURCE_DIR) + "/recordings/ar/desk_line_exercise.json";
+    const std::string result = path + ".grade.json";
+    const int code = std::system((std::string(C3D_GRADE_BINARY) + " " + exercise + " " + path + " --quiet --json " +
+                                  result + " > /dev/null 2>&1").c_str());
+    ASSERT_EQ(code, 0);
+    std::ifstream in(result);
+    const auto j = nlohmann::json::parse(in);
+    std::filesystem::remove(result);
+    const auto& tasks = j["sessions"][0]["tasks"];
+    ASSERT_EQ(tasks.size(), 2u);
+    EXPECT_EQ(tasks[0]["status"], "correct") << tasks[0].dump();
+    EXPECT_EQ(tasks[1]["status"], "missing") << tasks[1].dump();
+  });
 }
 
 }  // namespace
