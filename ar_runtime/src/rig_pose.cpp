@@ -9,6 +9,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "c3d/ar_runtime/weighted_pose_refinement.h"
+#include "camera_projector.h"
 
 namespace c3d::ar {
 
@@ -74,30 +75,28 @@ void to_rvec_tvec(const Eigen::Isometry3d& T, cv::Mat& rvec, cv::Mat& tvec) {
   tvec = (cv::Mat_<double>(3, 1) << T.translation().x(), T.translation().y(), T.translation().z());
 }
 
-double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
-  cv::Mat rvec, tvec;
-  to_rvec_tvec(T, rvec, tvec);
-  std::vector<cv::Point2d> projected;
-  cv::projectPoints(c.object, rvec, tvec, cv::Mat(camera.camera_matrix()), camera.distortion_mat(), projected);
-  double sum = 0;
-  for (std::size_t i = 0; i < projected.size(); ++i) {
-    const cv::Point2d d = projected[i] - c.image[i];
-    sum += d.dot(d);
+/// Squared reprojection error (pixels^2) of each corner at pose T.
+std::vector<double> squared_errors(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+  const CameraProjector projector(camera);
+  std::vector<double> out(c.object.size());
+  for (std::size_t i = 0; i < c.object.size(); ++i) {
+    const Eigen::Vector3d X(c.object[i].x, c.object[i].y, c.object[i].z);
+    out[i] = (projector.project(T * X) - Eigen::Vector2d(c.image[i].x, c.image[i].y)).squaredNorm();
   }
-  return std::sqrt(sum / static_cast<double>(projected.size()));
+  return out;
+}
+
+double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+  double sum = 0;
+  for (double e : squared_errors(c, camera, T)) sum += e;
+  return std::sqrt(sum / static_cast<double>(c.object.size()));
 }
 
 /// RMS reprojection error (pixels) of each tag's four corners.
 std::vector<double> tag_rms(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
-  cv::Mat rvec, tvec;
-  to_rvec_tvec(T, rvec, tvec);
-  std::vector<cv::Point2d> projected;
-  cv::projectPoints(c.object, rvec, tvec, cv::Mat(camera.camera_matrix()), camera.distortion_mat(), projected);
+  const auto e = squared_errors(c, camera, T);
   std::vector<double> out(c.ids.size(), 0);
-  for (std::size_t i = 0; i < projected.size(); ++i) {
-    const cv::Point2d d = projected[i] - c.image[i];
-    out[i / 4] += d.dot(d) / 4;
-  }
+  for (std::size_t i = 0; i < e.size(); ++i) out[i / 4] += e[i] / 4;
   for (double& v : out) v = std::sqrt(v);
   return out;
 }

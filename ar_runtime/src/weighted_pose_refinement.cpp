@@ -1,7 +1,11 @@
 #include "c3d/ar_runtime/weighted_pose_refinement.h"
 
+#include "camera_projector.h"
+
 #include <cmath>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 
 namespace c3d::ar {
@@ -15,11 +19,18 @@ cv::Matx22d normal_outer(const cv::Point2d& edge) {
   return len * (n * n.t());
 }
 
-double weighted_cost(const WeightedCorners& c, const std::vector<cv::Point2d>& projected) {
+struct Pose {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+};
+
+double weighted_cost(const WeightedCorners& c, const CameraProjector& proj, const Pose& T) {
   double cost = 0;
-  for (std::size_t i = 0; i < projected.size(); ++i) {
-    const cv::Vec2d r(projected[i].x - c.image[i].x, projected[i].y - c.image[i].y);
-    cost += r.dot(c.information[i] * r);
+  for (std::size_t i = 0; i < c.object.size(); ++i) {
+    const Eigen::Vector3d X(c.object[i].x, c.object[i].y, c.object[i].z);
+    const Eigen::Vector2d r = proj.project(T.R * X + T.t) - Eigen::Vector2d(c.image[i].x, c.image[i].y);
+    const cv::Matx22d& W = c.information[i];
+    cost += r.x() * (W(0, 0) * r.x() + W(0, 1) * r.y()) + r.y() * (W(1, 0) * r.x() + W(1, 1) * r.y());
   }
   return cost;
 }
@@ -39,58 +50,77 @@ std::array<cv::Matx22d, 4> corner_information(const std::array<cv::Point2d, 4>& 
 
 bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const cv::Mat& distortion, cv::Mat& rvec,
                           cv::Mat& tvec, int max_iterations) {
-  std::vector<cv::Point2d> projected;
-  cv::Mat jacobian;
-  cv::projectPoints(c.object, rvec, tvec, cv::Mat(K), distortion, projected, jacobian);
-  double cost = weighted_cost(c, projected);
+  const CameraProjector proj(K, distortion);
+  Pose T;
+  {
+    cv::Mat R;
+    cv::Rodrigues(rvec, R);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) T.R(i, j) = R.at<double>(i, j);
+      T.t(i) = tvec.at<double>(i);
+    }
+  }
+  double cost = weighted_cost(c, proj, T);
+  if (!std::isfinite(cost)) return false;
   double lambda = 1e-3;
   bool improved = false;
   for (int it = 0; it < max_iterations; ++it) {
-    // Normal equations of the weighted problem: H = J^T W J, g = J^T W r.
-    cv::Matx66d H = cv::Matx66d::zeros();
-    cv::Vec6d g = cv::Vec6d::all(0);
-    for (std::size_t i = 0; i < projected.size(); ++i) {
-      cv::Matx<double, 2, 6> J;
-      for (int row = 0; row < 2; ++row)
-        for (int col = 0; col < 6; ++col) J(row, col) = jacobian.at<double>(static_cast<int>(2 * i) + row, col);
-      const cv::Vec2d r(projected[i].x - c.image[i].x, projected[i].y - c.image[i].y);
-      const cv::Matx<double, 6, 2> JtW = J.t() * c.information[i];
-      H += JtW * J;
-      g += JtW * r;
+    // Normal equations of the weighted problem in the left perturbation
+    // T <- exp(xi) T, xi = (omega, v): dP = omega x P + v.
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    for (std::size_t i = 0; i < c.object.size(); ++i) {
+      const Eigen::Vector3d P = T.R * Eigen::Vector3d(c.object[i].x, c.object[i].y, c.object[i].z) + T.t;
+      Eigen::Matrix<double, 2, 3> Jp;
+      const Eigen::Vector2d r = proj.project(P, &Jp) - Eigen::Vector2d(c.image[i].x, c.image[i].y);
+      Eigen::Matrix<double, 3, 6> dP;
+      dP << 0, P.z(), -P.y(), 1, 0, 0,  //
+          -P.z(), 0, P.x(), 0, 1, 0,    //
+          P.y(), -P.x(), 0, 0, 0, 1;
+      const Eigen::Matrix<double, 2, 6> J = Jp * dP;
+      Eigen::Matrix2d W;
+      W << c.information[i](0, 0), c.information[i](0, 1), c.information[i](1, 0), c.information[i](1, 1);
+      const Eigen::Matrix<double, 6, 2> JtW = J.transpose() * W;
+      H.noalias() += JtW * J;
+      g.noalias() += JtW * r;
     }
     bool stepped = false;
     while (lambda < 1e8) {
-      cv::Matx66d A = H;
+      Eigen::Matrix<double, 6, 6> A = H;
       for (int d = 0; d < 6; ++d) A(d, d) *= 1 + lambda;
-      cv::Vec6d step;
-      if (!cv::solve(A, -g, step, cv::DECOMP_CHOLESKY)) {
+      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
+      if (ldlt.info() != Eigen::Success || !(A.diagonal().array() > 0).all()) {
         lambda *= 10;
         continue;
       }
+      const Eigen::Matrix<double, 6, 1> step = ldlt.solve(-g);
       // A step below 1e-12 (radians, metres) changes nothing a tracker can see.
-      if (cv::norm(step) < 1e-12) return improved;
-      cv::Mat r2 = rvec.clone(), t2 = tvec.clone();
-      for (int d = 0; d < 3; ++d) {
-        r2.at<double>(d) += step[d];
-        t2.at<double>(d) += step[3 + d];
-      }
-      std::vector<cv::Point2d> p2;
-      cv::projectPoints(c.object, r2, t2, cv::Mat(K), distortion, p2);
-      const double cost2 = weighted_cost(c, p2);
+      if (!step.allFinite() || step.norm() < 1e-12) break;  // converged: stepped stays false
+      const Eigen::Matrix3d dR = Eigen::AngleAxisd(step.head<3>().norm(), step.head<3>().norm() > 0
+                                                                               ? Eigen::Vector3d(step.head<3>().normalized())
+                                                                               : Eigen::Vector3d::UnitX())
+                                     .toRotationMatrix();
+      const Pose T2{dR * T.R, dR * T.t + step.tail<3>()};
+      const double cost2 = weighted_cost(c, proj, T2);
       if (cost2 < cost) {
         const bool converged = cost - cost2 < 1e-10 * cost;
-        rvec = r2;
-        tvec = t2;
+        T = T2;
         cost = cost2;
         lambda = std::max(lambda / 10, 1e-9);
         stepped = improved = true;
-        if (converged) return true;
-        cv::projectPoints(c.object, rvec, tvec, cv::Mat(K), distortion, projected, jacobian);
+        if (converged) it = max_iterations;
         break;
       }
       lambda *= 10;
     }
     if (!stepped) break;
+  }
+  if (improved) {
+    cv::Mat R(3, 3, CV_64F);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R.at<double>(i, j) = T.R(i, j);
+    cv::Rodrigues(R, rvec);
+    tvec = (cv::Mat_<double>(3, 1) << T.t.x(), T.t.y(), T.t.z());
   }
   return improved;
 }

@@ -119,5 +119,19 @@ TEST(ArWeightedRefinement, UnderEdgeLengthNoiseWeightingBeatsUniformWeights) {
   EXPECT_LT(median(err_weighted), 0.8 * median(err_uniform));
 }
 
+TEST(ArWeightedRefinement, ADistortedCameraConvergesToTheTruePoseOfOpenCVsProjections) {
+  // The refinement's own projection must be OpenCV's model, distortion and
+  // all: exact correspondences from cv::projectPoints through a strongly
+  // distorted lens give back the pose they were made with.
+  TwoTags t;
+  t.cam.distortion = {-0.25, 0.12, 0.002, -0.0015, -0.03};
+  cv::projectPoints(t.object, t.rvec, t.tvec, cv::Mat(t.cam.camera_matrix()), t.cam.distortion_mat(), t.image);
+  cv::Mat r = t.rvec + (cv::Mat_<double>(3, 1) << -0.02, 0.03, 0.01);
+  cv::Mat p = t.tvec + (cv::Mat_<double>(3, 1) << -0.005, 0.01, 0.015);
+  ASSERT_TRUE(refine_pose_weighted(t.corners(t.image, true), t.cam.camera_matrix(), t.cam.distortion_mat(), r, p));
+  EXPECT_LT(cv::norm(r - t.rvec), 1e-9);
+  EXPECT_LT(cv::norm(p - t.tvec), 1e-10);
+}
+
 }  // namespace
 }  // namespace c3d::ar
