@@ -14,23 +14,26 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "c3d/ar_runtime/ar_records.h"
 #include "c3d/ar_runtime/calibration.h"
 #include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/device_trajectory.h"
 #include "c3d/ar_runtime/quad_painter.h"
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/tag_scene.h"
-#include "c3d/ar_runtime/ar_records.h"
 #include "c3d/core/construction.h"
 #include "c3d/core/journal/journal_store.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/scene_writer.h"
 #include "c3d/core/state_hash.h"
+#include "c3d/sim/synth/synthesize.h"
 
 namespace c3d::ar::test {
 
@@ -184,6 +187,27 @@ inline std::vector<cv::Mat> chessboard_views(const CameraModel& ideal, const Che
     out.push_back(paint_quads(ideal, look_at(eye, target, Vec3::UnitY()).inverse(), {board}, o));
   }
   return out;
+}
+
+/// The closed loops' construction: three points on the desk and the line
+/// through the first two (recordings/ar/desk_line_exercise.json's points).
+inline constexpr const char* kDeskScript = R"({"op": "point", "id": "A", "at": [-0.06, 0.02, 0.08]}
+{"op": "point", "id": "B", "at": [0.06, 0.0, 0.1]}
+{"op": "point", "id": "C", "at": [0.0, 0.08, 0.06]}
+{"op": "line", "id": "AB", "through": ["A", "B"]}
+)";
+
+/// kDeskScript performed by sim/synth: what it did and where every device was.
+struct DeskSession {
+  sim::synth::SynthResult synth;
+  DeviceTrajectory truth;
+};
+
+inline DeskSession synthesize_desk_session(const sim::synth::SynthOptions& options, const std::string& name) {
+  std::istringstream text(kDeskScript);
+  MemoryWriter session;
+  auto synth = sim::synth::synthesize(sim::synth::parse_script(text, name), options, session);
+  return {std::move(synth), DeviceTrajectory(samples_of(session.records))};
 }
 
 }  // namespace c3d::ar::test

@@ -27,12 +27,6 @@
 namespace c3d::ar {
 namespace {
 
-const char* kScript = R"({"op": "point", "id": "A", "at": [-0.06, 0.02, 0.08]}
-{"op": "point", "id": "B", "at": [0.06, 0.0, 0.1]}
-{"op": "point", "id": "C", "at": [0.0, 0.08, 0.06]}
-{"op": "line", "id": "AB", "through": ["A", "B"]}
-)";
-
 Eigen::Isometry3d pose_of(const journal::Sample& s) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::Quaterniond(s.rot[0], s.rot[1], s.rot[2], s.rot[3]).normalized().toRotationMatrix();
@@ -69,7 +63,7 @@ std::string tags_note(const std::vector<int>& tags, double rms_px, double distan
   return s + buf;
 }
 
-/// The synthesis of kScript with the student half a metre from its points.
+/// The synthesis of the desk script with the student half a metre from its points.
 sim::synth::SynthOptions near_student() {
   sim::synth::SynthOptions so;
   so.rate = 60;
@@ -78,12 +72,8 @@ sim::synth::SynthOptions near_student() {
 }
 
 TEST(ArClosedLoopHmd, HeadCameraVideoOfASessionGivesItsPosesAndItsConstruction) {
-  std::istringstream script_text(kScript);
-  const auto script = sim::synth::parse_script(script_text, "closed_loop_hmd");
-  test::MemoryWriter session;
-  const auto synth = sim::synth::synthesize(script, near_student(), session);
+  const auto [synth, truth] = test::synthesize_desk_session(near_student(), "closed_loop_hmd");
   ASSERT_TRUE(synth.exact);
-  const DeviceTrajectory truth(test::samples_of(session.records));
 
   const std::string dir = std::string(C3D_SOURCE_DIR) + "/recordings/ar/";
   const Rig rig = read_rig_file(dir + "hmd_closed_loop_rig.json");

@@ -101,20 +101,10 @@ std::vector<cv::Mat> calibration_shots(const CameraModel& ideal, const Chessboar
   return out;
 }
 
-const char* kScript = R"({"op": "point", "id": "A", "at": [-0.06, 0.02, 0.08]}
-{"op": "point", "id": "B", "at": [0.06, 0.0, 0.1]}
-{"op": "point", "id": "C", "at": [0.0, 0.08, 0.06]}
-{"op": "line", "id": "AB", "through": ["A", "B"]}
-)";
-
 TEST(ArClosedLoopWebcam, ADistortedNoisyCompressedWebcamStillGivesThePosesAndTheConstruction) {
-  std::istringstream script_text(kScript);
-  const auto script = sim::synth::parse_script(script_text, "closed_loop_webcam");
   sim::synth::SynthOptions so;
   so.rate = 60;
-  test::MemoryWriter session;
-  const auto synth = sim::synth::synthesize(script, so, session);
-  const DeviceTrajectory truth(test::samples_of(session.records));
+  const auto [synth, truth] = test::synthesize_desk_session(so, "closed_loop_webcam");
 
   const Rig rig = read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json");
   const CameraModel real = webcam();
