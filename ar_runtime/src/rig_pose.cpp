@@ -142,7 +142,18 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
   const cv::Mat dist = camera.distortion_mat();
   Eigen::Isometry3d best = Eigen::Isometry3d::Identity();
   double best_rms = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < c.tags.size(); ++i) {
+  // Candidates from the tags that look largest: their IPPE_SQUARE solutions
+  // are the best determined, and an IPPE solve costs more than the rest of
+  // the pose (the refinement then uses every tag).
+  std::vector<std::size_t> order(c.tags.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto area = [&](std::size_t i) {
+    const auto& q = c.detections[i]->corners;
+    return std::abs((q[2] - q[0]).cross(q[3] - q[1]));
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area(a) > area(b); });
+  if (order.size() > static_cast<std::size_t>(options.candidate_tags)) order.resize(options.candidate_tags);
+  for (const std::size_t i : order) {
     const RigTag& tag = *c.tags[i];
     const double h = 0.5 * tag.size;
     const std::vector<cv::Point3d> square{{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};

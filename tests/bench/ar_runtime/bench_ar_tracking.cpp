@@ -60,7 +60,7 @@ struct Scene {
 
 void BM_RawApriltagDetect(benchmark::State& state) {
   Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  TagDetector detector;  // the same detector settings (2 threads, decimate 2)
+  TagDetector detector;  // the same detector settings (1 thread, decimate 2)
   image_u8_t im{s.frame.cols, s.frame.rows, static_cast<int32_t>(s.frame.step[0]), s.frame.data};
   for (auto _ : state) {
     zarray_t* d = apriltag_detector_detect(detector.raw(), &im);

@@ -1,7 +1,7 @@
 #pragma once
 // The pose of a rig (the world board or a device) from all of its tags that a
-// frame shows: each visible tag's SOLVEPNP_IPPE_SQUARE solutions (both of its
-// two) are candidates for the whole rig; the candidate with the smallest
+// frame shows: the largest visible tags' SOLVEPNP_IPPE_SQUARE solutions (both
+// of each one's two) are candidates for the whole rig; the candidate with the smallest
 // reprojection error over all visible corners wins and is refined by
 // Levenberg-Marquardt on all of them, each corner weighted by the lengths of
 // its two edges in the image (weighted_pose_refinement.h): a tag seen at a
@@ -31,6 +31,10 @@ struct RigPoseOptions {
   /// more than one tag is left): a tag partly hidden is still decoded, on a
   /// wrong edge.
   double outlier_tag_rms_px = 1.0;
+  /// The largest tags in the image (at most this many) give the candidate
+  /// poses; every visible tag counts in choosing among them and in the
+  /// refinement.
+  int candidate_tags = 2;
 };
 
 struct RigPose {

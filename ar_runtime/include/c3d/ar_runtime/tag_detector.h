@@ -37,7 +37,13 @@ struct TagDetection {
 
 struct DetectorOptions {
   std::string family = "tag36h11";
-  int threads = 2;
+  /// One: apriltag 3.3's worker pool (Debian 12) has a race that crashes a
+  /// detector with more threads now and then (a spuriously woken worker
+  /// reads a task array that workerpool_add_task is reallocating; fixed
+  /// upstream in apriltag PR #339, 2024). Measured here with 2 threads: a
+  /// segfault about once in 100,000 detections, i.e. in one of every few
+  /// classroom sessions. More threads are for a fixed library.
+  int threads = 1;
   float quad_decimate = 2.0f;   // apriltag's default speed/range trade-off
   float quad_sigma = 0.0f;
   bool refine_edges = true;
