@@ -7,6 +7,19 @@
 
 namespace c3d::ar {
 
+Eigen::Isometry3d camera_looking_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
+  const Vec3 z = (target - eye).normalized();
+  Vec3 x = z.cross(up);
+  if (x.norm() < 1e-9) x = z.cross(Vec3::UnitY());
+  x.normalize();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = z.cross(x);
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
+}
+
 SyntheticCamera::SyntheticCamera(const Rig& rig, const CameraModel& camera, SyntheticCameraOptions options)
     : rig_(rig), camera_(camera), options_(options), scene_(rig) {
   if (options_.backend == SyntheticBackend::Renderer) {

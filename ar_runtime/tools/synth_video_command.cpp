@@ -22,19 +22,6 @@ struct SynthArgs {
   bool painter = false;
 };
 
-Eigen::Isometry3d look_at(const Vec3& eye, const Vec3& target) {
-  const Vec3 z = (target - eye).normalized();
-  Vec3 x = z.cross(Vec3::UnitZ());
-  if (x.norm() < 1e-9) x = Vec3::UnitX();
-  x.normalize();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 int run(const SynthArgs& a) {
   try {
     if (a.eye.size() != 3 || a.target.size() != 3) throw ArError("--eye and --target take x y z");
@@ -47,7 +34,7 @@ int run(const SynthArgs& a) {
     const DeviceTrajectory truth(samples);
     SyntheticCameraOptions o;
     o.backend = a.painter ? SyntheticBackend::Painter : SyntheticBackend::Renderer;
-    o.world_from_camera = look_at({a.eye[0], a.eye[1], a.eye[2]}, {a.target[0], a.target[1], a.target[2]});
+    o.world_from_camera = camera_looking_at({a.eye[0], a.eye[1], a.eye[2]}, {a.target[0], a.target[1], a.target[2]});
     if (!a.follow.empty()) o.follow_device = a.follow;
     SyntheticCamera camera(read_rig_file(a.rig), read_camera_file(a.calib), o);
     const bool to_dir = std::filesystem::path(a.output).extension().empty();

@@ -27,6 +27,7 @@
 #include "c3d/ar_runtime/device_trajectory.h"
 #include "c3d/ar_runtime/quad_painter.h"
 #include "c3d/ar_runtime/rig.h"
+#include "c3d/ar_runtime/synthetic_camera.h"
 #include "c3d/ar_runtime/tag_scene.h"
 #include "c3d/core/construction.h"
 #include "c3d/core/journal/journal_store.h"
@@ -34,6 +35,7 @@
 #include "c3d/core/scene_writer.h"
 #include "c3d/core/state_hash.h"
 #include "c3d/sim/synth/synthesize.h"
+#include "test_helpers.h"
 
 namespace c3d::ar::test {
 
@@ -61,22 +63,6 @@ inline CameraModel test_camera(int width = 640, int height = 480) {
   return CameraModel::from_fov(width, height, 60.0).scaled(1.0);
 }
 
-/// A camera at `eye` looking at `target` (z up in the world), as world_from_camera
-/// in OpenCV's camera frame (x right, y down, z forward).
-inline Eigen::Isometry3d look_at(const Vec3& eye, const Vec3& target, const Vec3& up = Vec3::UnitZ()) {
-  const Vec3 z = (target - eye).normalized();
-  Vec3 x = z.cross(up);
-  if (x.norm() < 1e-9) x = z.cross(Vec3::UnitY());
-  x.normalize();
-  const Vec3 y = z.cross(x);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 inline Eigen::Isometry3d pose(const Vec3& p, double angle_deg = 0, const Vec3& axis = Vec3::UnitZ()) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(angle_deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
@@ -95,16 +81,7 @@ inline cv::Mat paint_rig(const TagScene& scene, const CameraModel& camera, const
   return paint_quads(camera, world_from_camera.inverse(), scene.quads(devices, pressed));
 }
 
-/// A journal kept in memory (what a synthesis writes).
-class MemoryWriter final : public journal::JournalWriter {
- public:
-  void write_header(const journal::SessionHeader& h) override { header = h; }
-  void append(const journal::Record& r) override { records.push_back(r); }
-  void append_checkpoint(const journal::Checkpoint&) override {}
-  void flush() override {}
-  journal::SessionHeader header;
-  std::vector<journal::Record> records;
-};
+using c3d::test::MemoryJournalWriter;  // test_helpers.h
 
 inline std::vector<journal::Sample> samples_of(const std::vector<journal::Record>& records) {
   std::vector<journal::Sample> out;
@@ -184,7 +161,7 @@ inline std::vector<cv::Mat> chessboard_views(const CameraModel& ideal, const Che
     PaintOptions o;
     o.gray = true;
     o.background = cv::Scalar(128, 128, 128);
-    out.push_back(paint_quads(ideal, look_at(eye, target, Vec3::UnitY()).inverse(), {board}, o));
+    out.push_back(paint_quads(ideal, camera_looking_at(eye, target, Vec3::UnitY()).inverse(), {board}, o));
   }
   return out;
 }
@@ -205,7 +182,7 @@ struct DeskSession {
 
 inline DeskSession synthesize_desk_session(const sim::synth::SynthOptions& options, const std::string& name) {
   std::istringstream text(kDeskScript);
-  MemoryWriter session;
+  MemoryJournalWriter session;
   auto synth = sim::synth::synthesize(sim::synth::parse_script(text, name), options, session);
   return {std::move(synth), DeviceTrajectory(samples_of(session.records))};
 }

@@ -51,7 +51,7 @@ void write_frames(const std::string& dir) {
                                                            {"pip0", test::pose({0.1, -0.14, 0.03}, -15)}};
     char name[32];
     std::snprintf(name, sizeof name, "/f%03d.png", i);
-    cv::imwrite(dir + name, test::paint_rig(scene, cam, test::look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}), devices));
+    cv::imwrite(dir + name, test::paint_rig(scene, cam, camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}), devices));
   }
 }
 
@@ -81,7 +81,7 @@ TEST(ArCli, CalibrateWritesACameraFileFromImageFiles) {
     PaintOptions o;
     o.gray = true;
     const std::string f = dir / ("board" + std::to_string(i) + ".png");
-    cv::imwrite(f, paint_quads(truth, test::look_at(eyes[i], {0, 0, 0}, Vec3::UnitY()).inverse(), {board}, o));
+    cv::imwrite(f, paint_quads(truth, camera_looking_at(eyes[i], {0, 0, 0}, Vec3::UnitY()).inverse(), {board}, o));
     files += " " + f;
   }
   std::ofstream(dir / "blank.png");  // not an image: an error naming it

@@ -27,7 +27,7 @@ TEST(ArClosedLoop, SyntheticVideoOfASessionGivesItsPosesAndItsConstruction) {
   const Rig rig = read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json");
   const CameraModel cam = CameraModel::from_fov(1280, 720, 75.0);
   SyntheticCameraOptions co;
-  co.world_from_camera = test::look_at({-0.04, -0.66, 0.5}, {-0.15, -0.21, 0.06});
+  co.world_from_camera = camera_looking_at({-0.04, -0.66, 0.5}, {-0.15, -0.21, 0.06});
   SyntheticCamera camera(rig, cam, co);
 
   TrackerOptions to;

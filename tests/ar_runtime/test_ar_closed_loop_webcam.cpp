@@ -91,7 +91,7 @@ std::vector<cv::Mat> calibration_shots(const CameraModel& ideal, const Chessboar
     const double ax = (i % 3 - 1) * 17.0, ay = ((i / 3) % 3 - 1) * 11.0;  // where the board appears (degrees)
     const double tilt = (i < 9 ? 20.0 : -25.0) * M_PI / 180, distance = i < 9 ? 0.5 : 0.58;
     const Vec3 eye(distance * std::sin(tilt), -0.1 * std::sin(tilt), distance * std::cos(tilt));
-    Eigen::Isometry3d camera = test::look_at(eye, Vec3::Zero(), Vec3::UnitY());
+    Eigen::Isometry3d camera = camera_looking_at(eye, Vec3::Zero(), Vec3::UnitY());
     camera.linear() = camera.linear() * Eigen::AngleAxisd(ay * M_PI / 180, Vec3::UnitX()).toRotationMatrix() *
                       Eigen::AngleAxisd(-ax * M_PI / 180, Vec3::UnitY()).toRotationMatrix();
     PaintOptions o;
@@ -110,7 +110,7 @@ TEST(ArClosedLoopWebcam, ADistortedNoisyCompressedWebcamStillGivesThePosesAndThe
   const CameraModel real = webcam();
   const CameraModel ideal = WebcamSimulator::ideal_for(real);
   SyntheticCameraOptions co;
-  co.world_from_camera = test::look_at({-0.04, -0.66, 0.5}, {-0.15, -0.21, 0.06});  // test_ar_closed_loop's
+  co.world_from_camera = camera_looking_at({-0.04, -0.66, 0.5}, {-0.15, -0.21, 0.06});  // test_ar_closed_loop's
   SyntheticCamera camera(rig, ideal, co);
   WebcamSimulator lens(real, ideal, webcam_effects());
 

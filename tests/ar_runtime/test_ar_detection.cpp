@@ -12,7 +12,6 @@ namespace c3d::ar {
 namespace {
 
 using test::example_rig;
-using test::look_at;
 using test::pose;
 
 cv::Point2d project(const CameraModel& cam, const Eigen::Isometry3d& camera_from_world, const Vec3& p) {
@@ -24,7 +23,7 @@ TEST(ArDetection, CornersMatchProjectedCornersInOrderAtPixelCentres) {
   const Rig rig = example_rig();
   const TagScene scene(rig);
   const CameraModel cam = test::test_camera();
-  const Eigen::Isometry3d world_from_camera = look_at({0.05, -0.4, 0.42}, {0, -0.04, 0});
+  const Eigen::Isometry3d world_from_camera = camera_looking_at({0.05, -0.4, 0.42}, {0, -0.04, 0});
   const std::map<std::string, Eigen::Isometry3d> devices{{"pen0", pose({-0.1, 0.16, 0.05}, 30)},
                                                          {"pip0", pose({0.05, -0.18, 0.02}, -10)}};
   const cv::Mat frame = test::paint_rig(scene, cam, world_from_camera, devices);
@@ -62,7 +61,7 @@ TEST(ArDetection, ButtonMarkerAppearsOnlyWhenPressed) {
   const Rig rig = example_rig();
   const TagScene scene(rig);
   const CameraModel cam = test::test_camera();
-  const auto world_from_camera = look_at({0, -0.3, 0.35}, {0, 0.05, 0});
+  const auto world_from_camera = camera_looking_at({0, -0.3, 0.35}, {0, 0.05, 0});
   const std::map<std::string, Eigen::Isometry3d> devices{{"pen0", pose({0.0, 0.08, 0.03})}};
   TagDetector detector;
   auto has = [](const std::vector<TagDetection>& ds, int id) {

@@ -65,7 +65,7 @@ TEST(ArExercise, ARunOnAnExerciseJournalsItsGivenObjectsFirstAndIsGraded) {
   const CameraModel cam = test::test_camera();
   for (int i = 0; i < 3; ++i)
     cv::imwrite((dir / "frames" / ("f" + std::to_string(i) + ".png")).string(),
-                test::paint_rig(scene, cam, test::look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}),
+                test::paint_rig(scene, cam, camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}),
                                 {{"pen0", test::pose({-0.12 + 0.01 * i, 0.05, 0.06}, 25)}}));
   write_camera_file((dir / "cam.yml").string(), cam);
   std::ofstream((dir / "rig.json").string()) << rig.to_json().dump();

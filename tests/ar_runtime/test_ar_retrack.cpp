@@ -94,7 +94,7 @@ struct Script {
   Rig rig = test::example_rig();
   TagScene scene{rig};
   CameraModel cam = CameraModel::pinhole(640, 480, 554.25625842204079, 554.25625842204079, 319.5, 239.5);
-  Eigen::Isometry3d world_from_camera = test::look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
+  Eigen::Isometry3d world_from_camera = camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
   Eigen::Isometry3d pip = test::pose({0.1, -0.14, 0.03}, -15);
   Eigen::Isometry3d in_space = test::pose({0.0, 0.12, 0.05});
   struct Step {

@@ -12,7 +12,6 @@ namespace c3d::ar {
 namespace {
 
 using test::example_rig;
-using test::look_at;
 using test::pose;
 
 struct Views {
@@ -29,7 +28,7 @@ std::vector<TagDetection> without(std::vector<TagDetection> ds, const std::vecto
 
 TEST(ArRigPose, WorldBoardPoseAtHalfAMetreWithinAMillimetre) {
   Views v;
-  const auto world_from_camera = look_at({0.1, -0.35, 0.35}, {0, 0, 0});
+  const auto world_from_camera = camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0});
   const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
   const auto p = estimate_rig_pose(v.rig.world, ds, v.cam);
   ASSERT_TRUE(p.has_value());
@@ -42,7 +41,7 @@ TEST(ArRigPose, WorldBoardPoseAtHalfAMetreWithinAMillimetre) {
 
 TEST(ArRigPose, PartialViewsOfTheBoardGiveTheSamePose) {
   Views v;
-  const auto world_from_camera = look_at({-0.05, -0.3, 0.4}, {0.02, 0.01, 0});
+  const auto world_from_camera = camera_looking_at({-0.05, -0.3, 0.4}, {0.02, 0.01, 0});
   const auto all = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
   for (const auto& hidden : std::vector<std::vector<int>>{{0}, {1, 2}, {0, 1, 3}, {0, 2, 3}}) {
     const auto p = estimate_rig_pose(v.rig.world, without(all, hidden), v.cam);
@@ -60,7 +59,7 @@ TEST(ArRigPose, PartialViewsOfTheBoardGiveTheSamePose) {
 TEST(ArRigPose, BoardCutByTheImageEdgeStillGivesThePose) {
   Views v;
   // Looking past the board: tags 0 and 2 leave the image on the left.
-  const auto world_from_camera = look_at({0.2, -0.3, 0.3}, {0.2, 0.05, 0});
+  const auto world_from_camera = camera_looking_at({0.2, -0.3, 0.3}, {0.2, 0.05, 0});
   const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
   const auto p = estimate_rig_pose(v.rig.world, ds, v.cam);
   ASSERT_TRUE(p.has_value());
@@ -71,7 +70,7 @@ TEST(ArRigPose, BoardCutByTheImageEdgeStillGivesThePose) {
 
 TEST(ArRigPose, ATagWithACornerOutsideTheImageIsNotUsed) {
   Views v;
-  const auto world_from_camera = look_at({0.1, -0.35, 0.35}, {0, 0, 0});
+  const auto world_from_camera = camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0});
   auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
   // What the detector reports for a tag cut by the border: a corner
   // extrapolated beyond the image, off by pixels.
@@ -99,7 +98,7 @@ TEST(ArRigPose, PenTipAndPipInTheWorldFrame) {
   TrackerOptions o;
   o.filter = false;
   RigTracker tracker(v.rig, v.cam, o);
-  const auto world_from_camera = look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
+  const auto world_from_camera = camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
   const std::map<std::string, Eigen::Isometry3d> truth{{"pen0", pose({-0.12, 0.05, 0.06}, 25)},
                                                        {"pip0", pose({0.1, -0.14, 0.03}, -15, {1, 0.2, 0})}};
   const auto f = tracker.process(test::paint_rig(v.scene, v.cam, world_from_camera, truth), 0, 0.0);
@@ -115,7 +114,7 @@ TEST(ArRigPose, PenTipAndPipInTheWorldFrame) {
 
 TEST(ArRigPose, ATagThatFitsNoPoseWithTheOthersIsDroppedOrThePoseRejected) {
   Views v;
-  const auto world_from_camera = look_at({0, -0.3, 0.35}, {0, 0, 0});
+  const auto world_from_camera = camera_looking_at({0, -0.3, 0.35}, {0, 0, 0});
   const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
   // A rig that claims tag 1 overlaps tag 0: no pose fits all corners.
   std::vector<RigTag> wrong = v.rig.world;
@@ -140,7 +139,7 @@ TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {
   TrackerOptions o;
   RigTracker tracker(v.rig, v.cam, o);
   const auto real = v.detector.detect(
-      test::paint_rig(v.scene, v.cam, look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}),
+      test::paint_rig(v.scene, v.cam, camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}),
                       {{"pen0", pose({-0.12, 0.05, 0.06}, 25)}, {"pip0", pose({0.1, -0.14, 0.03}, -15)}}));
   std::mt19937 rng(11);
   auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
@@ -201,7 +200,7 @@ TEST(ArRigPose, ADeviceAtRestStaysPutWhileTheHeadCameraTurns) {
   for (int i = 0; i < 30; ++i) {
     // 0.3 m per second sideways while turning 40 degrees per second.
     const double t = i / 30.0;
-    const auto world_from_camera = look_at({-0.05 + 0.3 * t, -0.38, 0.33}, {0.0, -0.03 + 0.05 * t, 0});
+    const auto world_from_camera = camera_looking_at({-0.05 + 0.3 * t, -0.38, 0.33}, {0.0, -0.03 + 0.05 * t, 0});
     const auto f = tracker.process(test::paint_rig(v.scene, v.cam, world_from_camera, {{"pen0", pen}}), i, t);
     for (const auto& d : f.devices) {
       if (d.device != "pen0" || i < 3) continue;

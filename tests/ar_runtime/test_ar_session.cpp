@@ -14,7 +14,6 @@ namespace c3d::ar {
 namespace {
 
 using test::example_rig;
-using test::look_at;
 using test::pose;
 
 struct Recorded {
@@ -40,7 +39,7 @@ struct Fixture {
   Rig rig = example_rig();
   TagScene scene{rig};
   CameraModel cam = test::test_camera();
-  Eigen::Isometry3d world_from_camera = look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
+  Eigen::Isometry3d world_from_camera = camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0});
   std::map<std::string, Eigen::Isometry3d> devices{{"pen0", pose({-0.12, 0.05, 0.06}, 25)},
                                                    {"pip0", pose({0.1, -0.14, 0.03}, -15)}};
   std::vector<TagDetection> detect(const std::set<std::string>& pressed = {}) {

@@ -15,21 +15,13 @@
 #include "c3d/core/journal/journal_store.h"
 #include "c3d/sim/synth/compare.h"
 #include "c3d/sim/synth/synthesize.h"
+#include "test_helpers.h"
 
 namespace c3d::synth_test {
 
 using namespace c3d::sim::synth;
 
-class MemoryJournal : public journal::JournalWriter {
- public:
-  void write_header(const journal::SessionHeader& h) override { header = h; }
-  void append(const journal::Record& r) override { records.push_back(r); }
-  void append_checkpoint(const journal::Checkpoint&) override {}
-  void flush() override {}
-
-  journal::SessionHeader header;
-  std::vector<journal::Record> records;
-};
+using MemoryJournal = c3d::test::MemoryJournalWriter;  // test_helpers.h
 
 inline Script script_of(const std::string& text, const std::string& name = "test") {
   std::istringstream in(text);

@@ -15,10 +15,12 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "c3d/core/construction.h"
+#include "c3d/core/journal/journal_store.h"
 #include "c3d/core/scene_reader.h"
 #include "c3d/core/scene_writer.h"
 #include "c3d/core/state_hash.h"
@@ -203,5 +205,18 @@ inline std::string pt(const std::string& id, const Vec3& v) {
   j["at"] = nlohmann::json::array({v.x(), v.y(), v.z()});
   return j.dump() + "\n";
 }
+
+/// A journal kept in memory (what a synthesis or an AR session writes, read
+/// back by the test).
+class MemoryJournalWriter final : public journal::JournalWriter {
+ public:
+  void write_header(const journal::SessionHeader& h) override { header = h; }
+  void append(const journal::Record& r) override { records.push_back(r); }
+  void append_checkpoint(const journal::Checkpoint&) override {}
+  void flush() override {}
+
+  journal::SessionHeader header;
+  std::vector<journal::Record> records;
+};
 
 }  // namespace c3d::test

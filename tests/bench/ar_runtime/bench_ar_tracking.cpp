@@ -15,6 +15,7 @@
 #include "c3d/ar_runtime/overlay.h"
 #include "c3d/ar_runtime/rig_pose.h"
 #include "c3d/ar_runtime/rig_tracker.h"
+#include "c3d/ar_runtime/synthetic_camera.h"
 #include "c3d/ar_runtime/tag_scene.h"
 
 namespace c3d::ar {
@@ -31,17 +32,6 @@ Rig bench_rig() {
   })"));
 }
 
-Eigen::Isometry3d look_at(const Vec3& eye, const Vec3& target) {
-  const Vec3 z = (target - eye).normalized();
-  const Vec3 x = z.cross(Vec3::UnitZ()).normalized();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 struct Scene {
   Rig rig = bench_rig();
   CameraModel cam;
@@ -53,7 +43,7 @@ struct Scene {
     pip.translation() = Vec3(0.1, -0.14, 0.03);
     PaintOptions po;
     po.gray = true;
-    frame = paint_quads(cam, look_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}).inverse(),
+    frame = paint_quads(cam, camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}).inverse(),
                         scene.quads({{"pen0", pen}, {"pip0", pip}}), po);
   }
 };

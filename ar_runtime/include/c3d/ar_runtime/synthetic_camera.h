@@ -39,6 +39,11 @@ struct SyntheticCameraOptions {
   bool draw_pip_panels = true;
 };
 
+/// A camera at `eye` looking at `target`, `up` (the world's z by default)
+/// pointing up in the image: world_from_camera in OpenCV's camera frame
+/// (x right, y down, z forward). Looking along `up`, the world's y stands in.
+Eigen::Isometry3d camera_looking_at(const Vec3& eye, const Vec3& target, const Vec3& up = Vec3::UnitZ());
+
 class SyntheticCamera {
  public:
   /// Throws sim::render::RenderError if the renderer cannot be created.
