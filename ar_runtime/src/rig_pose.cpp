@@ -68,13 +68,6 @@ Eigen::Isometry3d to_isometry(const cv::Mat& rvec, const cv::Mat& tvec) {
   return T;
 }
 
-void to_rvec_tvec(const Eigen::Isometry3d& T, cv::Mat& rvec, cv::Mat& tvec) {
-  cv::Mat r;
-  cv::eigen2cv(Eigen::Matrix3d(T.linear()), r);
-  cv::Rodrigues(r, rvec);
-  tvec = (cv::Mat_<double>(3, 1) << T.translation().x(), T.translation().y(), T.translation().z());
-}
-
 /// Squared reprojection error (pixels^2) of each corner at pose T.
 std::vector<double> squared_errors(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
   const CameraProjector projector(camera);
@@ -117,11 +110,19 @@ bool refine(const Correspondences& c, const CameraModel& camera, Eigen::Isometry
   wc.image = c.image;
   for (const TagDetection* d : c.detections)
     for (const auto& w : corner_information(d->corners)) wc.information.push_back(w);
-  cv::Mat rvec, tvec;
-  to_rvec_tvec(T, rvec, tvec);
-  if (!refine_pose_weighted(wc, camera.camera_matrix(), camera.distortion_mat(), rvec, tvec)) return false;
-  T = to_isometry(rvec, tvec);
-  return true;
+  return refine_pose_weighted(wc, camera, T);
+}
+
+/// The prior refined, if every tag then fits: the frame-to-frame path.
+std::optional<Eigen::Isometry3d> refined_prior(const Correspondences& c, const CameraModel& camera,
+                                               const RigPoseOptions& options, Eigen::Isometry3d T) {
+  if (!options.refine || c.ids.size() < 2 || !(T.translation().z() > 0) || !T.matrix().allFinite())
+    return std::nullopt;
+  refine(c, camera, T);
+  const auto per_tag = tag_rms(c, camera, T);
+  for (double e : per_tag)
+    if (!(e <= options.outlier_tag_rms_px)) return std::nullopt;
+  return T;
 }
 
 }  // namespace
@@ -135,9 +136,22 @@ double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDe
 
 std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
                                          const std::vector<TagDetection>& detections,
-                                         const CameraModel& camera, const RigPoseOptions& options) {
+                                         const CameraModel& camera, const RigPoseOptions& options,
+                                         const std::optional<Eigen::Isometry3d>& prior) {
   Correspondences c = match(tags, detections, camera, options.border_margin_px);
   if (c.ids.empty()) return std::nullopt;
+  auto result = [&](const Eigen::Isometry3d& T, double rms, bool from_prior) -> std::optional<RigPose> {
+    if (!(rms <= options.max_rms_px)) return std::nullopt;
+    RigPose pose;
+    pose.camera_from_rig = T;
+    pose.tags = c.ids;
+    std::sort(pose.tags.begin(), pose.tags.end());
+    pose.rms_px = rms;
+    pose.from_prior = from_prior;
+    return pose;
+  };
+  if (prior)
+    if (const auto T = refined_prior(c, camera, options, *prior)) return result(*T, rms_of(c, camera, *T), true);
   const cv::Mat K(camera.camera_matrix());
   const cv::Mat dist = camera.distortion_mat();
   Eigen::Isometry3d best = Eigen::Isometry3d::Identity();
@@ -190,13 +204,7 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
     }
     best_rms = rms_of(c, camera, best);
   }
-  if (best_rms > options.max_rms_px) return std::nullopt;
-  RigPose pose;
-  pose.camera_from_rig = best;
-  pose.tags = c.ids;
-  std::sort(pose.tags.begin(), pose.tags.end());
-  pose.rms_px = best_rms;
-  return pose;
+  return result(best, best_rms, false);
 }
 
 }  // namespace c3d::ar

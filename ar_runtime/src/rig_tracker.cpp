@@ -55,13 +55,20 @@ Eigen::Isometry3d RigTracker::smooth(RigState& s, const Eigen::Isometry3d& raw, 
   return options_.filter ? s.filter.filter(raw, t) : raw;
 }
 
+std::optional<RigPose> RigTracker::estimate(RigState& s, const std::vector<RigTag>& tags,
+                                            const std::vector<TagDetection>& detections) {
+  auto pose = estimate_rig_pose(tags, detections, camera_, options_.pose, s.last_camera_from_rig);
+  s.last_camera_from_rig = pose ? std::optional(pose->camera_from_rig) : std::nullopt;
+  return pose;
+}
+
 TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections, int64_t index, double t) {
   TrackedFrame out;
   out.index = index;
   out.t = t;
   out.detections = std::move(detections);
 
-  const auto world = estimate_rig_pose(rig_.world, out.detections, camera_, options_.pose);
+  const auto world = estimate(world_, rig_.world, out.detections);
   out.world_visible = world.has_value();
   if (auto e = update(rig_.camera_device, world_, world.has_value())) out.events.push_back(*e);
   if (world && options_.static_camera) {
@@ -103,7 +110,8 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   for (const auto& d : rig_.devices) {
     RigState& s = devices_.at(d.name);
     std::optional<RigPose> p;
-    if (out.world_from_camera) p = estimate_rig_pose(d.tags, out.detections, camera_, options_.pose);
+    if (out.world_from_camera) p = estimate(s, d.tags, out.detections);
+    else s.last_camera_from_rig.reset();
     if (auto e = update(d.name, s, p.has_value())) out.events.push_back(*e);
     if (!p) continue;
     DeviceTrack track;

@@ -35,31 +35,8 @@ double weighted_cost(const WeightedCorners& c, const CameraProjector& proj, cons
   return cost;
 }
 
-}  // namespace
-
-std::array<cv::Matx22d, 4> corner_information(const std::array<cv::Point2d, 4>& quad) {
-  std::array<cv::Matx22d, 4> w;
-  for (int k = 0; k < 4; ++k) {
-    const cv::Point2d& prev = quad[(k + 3) % 4];
-    const cv::Point2d& here = quad[k];
-    const cv::Point2d& next = quad[(k + 1) % 4];
-    w[k] = normal_outer(here - prev) + normal_outer(next - here);
-  }
-  return w;
-}
-
-bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const cv::Mat& distortion, cv::Mat& rvec,
-                          cv::Mat& tvec, int max_iterations) {
-  const CameraProjector proj(K, distortion);
-  Pose T;
-  {
-    cv::Mat R;
-    cv::Rodrigues(rvec, R);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) T.R(i, j) = R.at<double>(i, j);
-      T.t(i) = tvec.at<double>(i);
-    }
-  }
+/// The refinement itself, on T in place.
+bool refine(const WeightedCorners& c, const CameraProjector& proj, Pose& T, int max_iterations) {
   double cost = weighted_cost(c, proj, T);
   if (!std::isfinite(cost)) return false;
   double lambda = 1e-3;
@@ -115,14 +92,49 @@ bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const 
     }
     if (!stepped) break;
   }
-  if (improved) {
-    cv::Mat R(3, 3, CV_64F);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) R.at<double>(i, j) = T.R(i, j);
-    cv::Rodrigues(R, rvec);
-    tvec = (cv::Mat_<double>(3, 1) << T.t.x(), T.t.y(), T.t.z());
-  }
   return improved;
+}
+
+}  // namespace
+
+std::array<cv::Matx22d, 4> corner_information(const std::array<cv::Point2d, 4>& quad) {
+  std::array<cv::Matx22d, 4> w;
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2d& prev = quad[(k + 3) % 4];
+    const cv::Point2d& here = quad[k];
+    const cv::Point2d& next = quad[(k + 1) % 4];
+    w[k] = normal_outer(here - prev) + normal_outer(next - here);
+  }
+  return w;
+}
+
+bool refine_pose_weighted(const WeightedCorners& c, const CameraModel& camera, Eigen::Isometry3d& camera_from_object,
+                          int max_iterations) {
+  Pose T{camera_from_object.linear(), camera_from_object.translation()};
+  if (!refine(c, CameraProjector(camera), T, max_iterations)) return false;
+  camera_from_object.linear() = T.R;
+  camera_from_object.translation() = T.t;
+  return true;
+}
+
+bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const cv::Mat& distortion, cv::Mat& rvec,
+                          cv::Mat& tvec, int max_iterations) {
+  Pose T;
+  {
+    cv::Mat R;
+    cv::Rodrigues(rvec, R);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) T.R(i, j) = R.at<double>(i, j);
+      T.t(i) = tvec.at<double>(i);
+    }
+  }
+  if (!refine(c, CameraProjector(K, distortion), T, max_iterations)) return false;
+  cv::Mat R(3, 3, CV_64F);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R.at<double>(i, j) = T.R(i, j);
+  cv::Rodrigues(R, rvec);
+  tvec = (cv::Mat_<double>(3, 1) << T.t.x(), T.t.y(), T.t.z());
+  return true;
 }
 
 }  // namespace c3d::ar

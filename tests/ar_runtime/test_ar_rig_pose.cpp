@@ -175,7 +175,9 @@ TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {
     TrackedFrame f;
     ASSERT_NO_THROW(f = tracker.process_detections(ds, frame, frame / 30.0)) << "frame " << frame;
     auto finite = [](const Eigen::Isometry3d& T) { return T.matrix().allFinite(); };
-    if (f.world_from_camera) EXPECT_TRUE(finite(*f.world_from_camera)) << "frame " << frame;
+    if (f.world_from_camera) {
+      EXPECT_TRUE(finite(*f.world_from_camera)) << "frame " << frame;
+    }
     for (const auto& d : f.devices) EXPECT_TRUE(finite(d.world_from_device)) << "frame " << frame << " " << d.device;
     std::vector<const std::vector<RigTag>*> rigs{&v.rig.world};
     for (const auto& d : v.rig.devices) rigs.push_back(&d.tags);
@@ -210,6 +212,97 @@ TEST(ArRigPose, ADeviceAtRestStaysPutWhileTheHeadCameraTurns) {
   }
   EXPECT_LT(worst_mm, 2.0);
   EXPECT_LT(worst_deg, 1.0);
+}
+
+// The prior (the rig's pose in the previous frame) is where the refinement
+// starts; it must never change which pose comes out beyond the refinement's
+// own convergence, only how fast.
+Eigen::Isometry3d nudged(const Eigen::Isometry3d& T, const Vec3& move, double deg, const Vec3& axis) {
+  Eigen::Isometry3d out = T;
+  out.linear() = Eigen::AngleAxisd(deg * M_PI / 180, axis.normalized()).toRotationMatrix() * T.linear();
+  out.translation() += move;
+  return out;
+}
+
+TEST(ArRigPose, APriorThatFitsGivesTheSamePoseWithoutCandidates) {
+  Views v;
+  const auto ds = v.detector.detect(
+      test::paint_rig(v.scene, v.cam, camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0}), {}));
+  const auto fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
+  ASSERT_TRUE(fresh.has_value());
+  EXPECT_FALSE(fresh->from_prior);
+  // A frame's motion at 30 Hz: 8 mm and 2 degrees.
+  const auto p = estimate_rig_pose(v.rig.world, ds, v.cam, {},
+                                   nudged(fresh->camera_from_rig, {0.005, -0.004, 0.005}, 2.0, {1, 2, 0.5}));
+  ASSERT_TRUE(p.has_value());
+  EXPECT_TRUE(p->from_prior);
+  EXPECT_EQ(p->tags, fresh->tags);
+  EXPECT_LT((p->camera_from_rig.translation() - fresh->camera_from_rig.translation()).norm(), 1e-6);
+  EXPECT_LT(test::angle_deg(p->camera_from_rig.linear(), fresh->camera_from_rig.linear()), 1e-4);
+  EXPECT_NEAR(p->rms_px, fresh->rms_px, 1e-6);
+}
+
+TEST(ArRigPose, APriorThatDoesNotFitFallsBackToTheCandidates) {
+  Views v;
+  const auto ds = v.detector.detect(
+      test::paint_rig(v.scene, v.cam, camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0}), {}));
+  const auto fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
+  ASSERT_TRUE(fresh.has_value());
+  // The board flipped over behind the camera's back, and one with NaNs.
+  Eigen::Isometry3d broken = fresh->camera_from_rig;
+  broken.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  for (const Eigen::Isometry3d& prior :
+       {nudged(fresh->camera_from_rig, {0.1, 0.2, 0.3}, 120.0, {1, 0, 0}), broken}) {
+    const auto p = estimate_rig_pose(v.rig.world, ds, v.cam, {}, prior);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_FALSE(p->from_prior);
+    EXPECT_TRUE(p->camera_from_rig.matrix() == fresh->camera_from_rig.matrix());
+  }
+}
+
+TEST(ArRigPose, APriorDoesNotSkipTheOutlierRefitNorASingleTagsCandidates) {
+  Views v;
+  const auto world_from_camera = camera_looking_at({0, -0.3, 0.35}, {0, 0, 0});
+  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  // The overlapping rig of the outlier test above, with the true pose as the
+  // prior: tag 1 does not fit it, so the candidates and the refit run.
+  std::vector<RigTag> wrong = v.rig.world;
+  wrong[1].center = wrong[0].center + Vec3(0.03, 0, 0);
+  const auto p = estimate_rig_pose(wrong, ds, v.cam, {}, world_from_camera.inverse());
+  ASSERT_TRUE(p.has_value());
+  EXPECT_FALSE(p->from_prior);
+  EXPECT_EQ(p->tags, (std::vector<int>{0, 2, 3}));
+  // One tag: both of its IPPE solutions may fit, so the prior is not used.
+  const std::vector<RigTag> one{v.rig.world[0]};
+  const auto single = estimate_rig_pose(one, ds, v.cam, {}, world_from_camera.inverse());
+  ASSERT_TRUE(single.has_value());
+  EXPECT_FALSE(single->from_prior);
+  EXPECT_TRUE(single->camera_from_rig.matrix() == estimate_rig_pose(one, ds, v.cam)->camera_from_rig.matrix());
+}
+
+TEST(ArRigPose, TrackingFromPriorsGivesTheFreshPoseEveryFrame) {
+  // The tracker starts each frame from the last one's pose; along a moving
+  // head's frames its raw poses equal those computed from scratch.
+  Views v;
+  TrackerOptions o;
+  o.filter = false;
+  RigTracker tracker(v.rig, v.cam, o);
+  std::optional<Eigen::Isometry3d> previous;
+  int from_prior = 0;
+  for (int i = 0; i < 12; ++i) {
+    const double t = i / 30.0;
+    const auto world_from_camera = camera_looking_at({-0.05 + 0.3 * t, -0.38, 0.33}, {0.0, -0.03 + 0.05 * t, 0});
+    const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+    const auto f = tracker.process_detections(ds, i, t);
+    const auto fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
+    ASSERT_TRUE(f.raw_world_from_camera && fresh) << "frame " << i;
+    const Eigen::Isometry3d fresh_world_from_camera = fresh->camera_from_rig.inverse();
+    EXPECT_LT((f.raw_world_from_camera->translation() - fresh_world_from_camera.translation()).norm(), 1e-6) << i;
+    EXPECT_LT(test::angle_deg(f.raw_world_from_camera->linear(), fresh_world_from_camera.linear()), 1e-4) << i;
+    if (previous) from_prior += estimate_rig_pose(v.rig.world, ds, v.cam, {}, previous)->from_prior;
+    previous = f.raw_world_from_camera->inverse();
+  }
+  EXPECT_EQ(from_prior, 11);  // every frame after the first took the short path
 }
 
 }  // namespace

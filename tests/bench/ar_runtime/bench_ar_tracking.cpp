@@ -32,44 +32,83 @@ Rig bench_rig() {
   })"));
 }
 
+// A moving view: the camera sways on a 3 cm circle, the pen on a 10 cm one
+// and the PIP turns, each closing after kFrames frames (6 mm, 2 cm and 1.4
+// degrees a frame), so that the tracker works from one frame to the next as in
+// a session; frame 0 is the view the single-frame benchmarks use.
+constexpr int kFrames = 32;
+
 struct Scene {
   Rig rig = bench_rig();
   CameraModel cam;
-  cv::Mat frame;
-  explicit Scene(int w, int h) : cam(CameraModel::from_fov(w, h, 60)) {
+  std::vector<cv::Mat> frames;
+  const cv::Mat& frame() const { return frames.front(); }
+  explicit Scene(int w, int h, int count = 1) : cam(CameraModel::from_fov(w, h, 60)) {
     TagScene scene(rig);
-    Eigen::Isometry3d pen = Eigen::Isometry3d::Identity(), pip = Eigen::Isometry3d::Identity();
-    pen.translation() = Vec3(-0.12, 0.05, 0.06);
-    pip.translation() = Vec3(0.1, -0.14, 0.03);
     PaintOptions po;
     po.gray = true;
-    frame = paint_quads(cam, camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}).inverse(),
-                        scene.quads({{"pen0", pen}, {"pip0", pip}}), po);
+    for (int i = 0; i < count; ++i) {
+      const double a = 2 * M_PI * i / kFrames;
+      Eigen::Isometry3d pen = Eigen::Isometry3d::Identity(), pip = Eigen::Isometry3d::Identity();
+      pen.translation() = Vec3(-0.12 + 0.05 * (1 - std::cos(a)), 0.05 + 0.05 * std::sin(a), 0.06);
+      pip.translation() = Vec3(0.1, -0.14, 0.03);
+      pip.linear() = Eigen::AngleAxisd(0.12 * std::sin(a), Vec3::UnitX()).toRotationMatrix();
+      const Vec3 eye(0.03 * std::sin(a), -0.38 + 0.03 * (1 - std::cos(a)), 0.33);
+      frames.push_back(paint_quads(cam, camera_looking_at(eye, {0.0, -0.03, 0}).inverse(),
+                                   scene.quads({{"pen0", pen}, {"pip0", pip}}), po));
+    }
   }
 };
 
 void BM_RawApriltagDetect(benchmark::State& state) {
-  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), kFrames);
   TagDetector detector;  // the same detector settings (1 thread, decimate 2)
-  image_u8_t im{s.frame.cols, s.frame.rows, static_cast<int32_t>(s.frame.step[0]), s.frame.data};
+  std::vector<image_u8_t> images;
+  for (const auto& f : s.frames) images.push_back({f.cols, f.rows, static_cast<int32_t>(f.step[0]), f.data});
+  std::size_t i = 0;
   for (auto _ : state) {
-    zarray_t* d = apriltag_detector_detect(detector.raw(), &im);
+    zarray_t* d = apriltag_detector_detect(detector.raw(), &images[i++ % images.size()]);
     benchmark::DoNotOptimize(zarray_size(d));
     apriltag_detections_destroy(d);
   }
 }
 
+// The same frames as BM_RawApriltagDetect, in order.
 void BM_TrackerFrame(benchmark::State& state) {
-  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), kFrames);
   RigTracker tracker(s.rig, s.cam);
   int64_t i = 0;
   std::size_t devices = 0;
   for (auto _ : state) {
-    const auto f = tracker.process(s.frame, i, static_cast<double>(i) / 30.0);
+    const auto f = tracker.process(s.frames[static_cast<std::size_t>(i) % s.frames.size()], i, static_cast<double>(i) / 30.0);
     devices = f.devices.size();
     ++i;
   }
   state.counters["devices"] = static_cast<double>(devices);
+}
+
+// The wrapper alone: apriltag through TagDetector::detect (corner order,
+// half-pixel shift, sorting), no pose.
+void BM_DetectorWrapper(benchmark::State& state) {
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), kFrames);
+  TagDetector detector;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(detector.detect(s.frames[i++ % s.frames.size()]).size());
+}
+
+// The tracker without detection: poses, filters and states from one frame's
+// detections, frame after frame (what BM_TrackerFrame adds to BM_DetectorWrapper).
+void BM_TrackDetections(benchmark::State& state) {
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), kFrames);
+  RigTracker tracker(s.rig, s.cam);
+  std::vector<std::vector<TagDetection>> detections;
+  for (const auto& f : s.frames) detections.push_back(tracker.detector().detect(f));
+  int64_t i = 0;
+  for (auto _ : state) {
+    const auto& d = detections[static_cast<std::size_t>(i) % detections.size()];
+    benchmark::DoNotOptimize(tracker.process_detections(d, i, static_cast<double>(i) / 30.0).devices.size());
+    ++i;
+  }
 }
 
 // The pose step alone on one frame's detections: the world board, pen and
@@ -78,7 +117,7 @@ void BM_TrackerFrame(benchmark::State& state) {
 void BM_RigPoses(benchmark::State& state) {
   Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   TagDetector detector;
-  const auto detections = detector.detect(s.frame);
+  const auto detections = detector.detect(s.frame());
   std::size_t poses = 0;
   for (auto _ : state) {
     RigPoseOptions o;
@@ -99,7 +138,7 @@ void BM_EndToEnd640(benchmark::State& state) {
   oo.msaa_samples = static_cast<int>(state.range(0));
   Overlay overlay(s.cam, oo);
   cv::Mat bgr;
-  cv::cvtColor(s.frame, bgr, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(s.frame(), bgr, cv::COLOR_GRAY2BGR);
   // A few objects to draw.
   c.apply(nlohmann::json::parse(R"({"op": "point", "id": "A", "at": [0, 0, 0.05]})"));
   c.apply(nlohmann::json::parse(R"({"op": "point", "id": "B", "at": [0.1, 0.05, 0.08]})"));
@@ -116,6 +155,8 @@ void BM_EndToEnd640(benchmark::State& state) {
 
 BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DetectorWrapper)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackDetections)->Args({640, 480})->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_RigPoses)->Args({640, 480, 1})->Args({640, 480, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
 // Argument: the overlay's MSAA samples (1, the runtime's default, or 4).
 BENCHMARK(BM_EndToEnd640)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -8,6 +8,13 @@
 // grazing angle counts less across its short edges. On the closed loop that
 // took the worst pen pose from 2.31 mm to 1.38 mm. A tag that still does not
 // fit (outlier_tag_rms_px) is dropped and the rest fitted again.
+//
+// A tracker knows the rig's pose in the previous frame: refined from there, a
+// rig of two or more tags usually fits at once, and the IPPE candidates (most
+// of the pose's cost, through OpenCV) are computed only when it does not
+// (some tag off by more than outlier_tag_rms_px). A single tag keeps its
+// candidates every frame: its two IPPE solutions may both fit, and the prior
+// would then keep whichever won first.
 #include <optional>
 #include <vector>
 
@@ -41,6 +48,7 @@ struct RigPose {
   Eigen::Isometry3d camera_from_rig = Eigen::Isometry3d::Identity();  // OpenCV camera frame
   std::vector<int> tags;   // ids used, ascending
   double rms_px = 0;       // RMS reprojection error over their corners
+  bool from_prior = false;  // refined from the prior pose, no candidates computed
 };
 
 /// nullopt when none of `tags` is usable in `detections` (see
@@ -49,7 +57,8 @@ struct RigPose {
 /// not have).
 std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
                                          const std::vector<TagDetection>& detections,
-                                         const CameraModel& camera, const RigPoseOptions& options = {});
+                                         const CameraModel& camera, const RigPoseOptions& options = {},
+                                         const std::optional<Eigen::Isometry3d>& prior = std::nullopt);
 
 /// RMS reprojection error (pixels) of the tags' corners at a pose.
 double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,

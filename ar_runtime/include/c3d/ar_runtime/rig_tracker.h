@@ -89,10 +89,16 @@ class RigTracker {
     enum class Phase { Unseen, Tracked, Missing, Lost } phase = Phase::Unseen;
     int missed = 0;
     PoseFilter filter;
+    /// The rig's raw pose in the camera in the previous frame, if it was seen
+    /// there: the prior of this frame's pose (rig_pose.h).
+    std::optional<Eigen::Isometry3d> last_camera_from_rig = std::nullopt;
   };
   /// Advances a rig's state; returns the event it causes, if any.
   std::optional<TrackingEvent> update(const std::string& name, RigState& s, bool seen);
   Eigen::Isometry3d smooth(RigState& s, const Eigen::Isometry3d& raw, double t);
+  /// The rig's pose in this frame from the detections, with s's prior.
+  std::optional<RigPose> estimate(RigState& s, const std::vector<RigTag>& tags,
+                                  const std::vector<TagDetection>& detections);
 
   Rig rig_;
   CameraModel camera_;

@@ -12,7 +12,10 @@
 #include <array>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+
+#include "c3d/ar_runtime/camera_model.h"
 
 namespace c3d::ar {
 
@@ -31,5 +34,9 @@ std::array<cv::Matx22d, 4> corner_information(const std::array<cv::Point2d, 4>& 
 /// lowered the error.
 bool refine_pose_weighted(const WeightedCorners& c, const cv::Matx33d& K, const cv::Mat& distortion, cv::Mat& rvec,
                           cv::Mat& tvec, int max_iterations = 30);
+/// The same on an isometry, with the camera's own model (what the rig pose
+/// calls every frame, without OpenCV's matrices).
+bool refine_pose_weighted(const WeightedCorners& c, const CameraModel& camera, Eigen::Isometry3d& camera_from_object,
+                          int max_iterations = 30);
 
 }  // namespace c3d::ar
