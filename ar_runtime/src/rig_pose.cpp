@@ -116,7 +116,7 @@ bool refine(const Correspondences& c, const CameraModel& camera, Eigen::Isometry
 /// The prior refined, if every tag then fits: the frame-to-frame path.
 std::optional<Eigen::Isometry3d> refined_prior(const Correspondences& c, const CameraModel& camera,
                                                const RigPoseOptions& options, Eigen::Isometry3d T) {
-  if (!options.refine || c.ids.size() < 2 || !(T.translation().z() > 0) || !T.matrix().allFinite())
+  if (!options.use_prior || !options.refine || c.ids.size() < 2 || !(T.translation().z() > 0) || !T.matrix().allFinite())
     return std::nullopt;
   refine(c, camera, T);
   const auto per_tag = tag_rms(c, camera, T);

@@ -240,6 +240,13 @@ TEST(ArRigPose, APriorThatFitsGivesTheSamePoseWithoutCandidates) {
   EXPECT_LT((p->camera_from_rig.translation() - fresh->camera_from_rig.translation()).norm(), 1e-6);
   EXPECT_LT(test::angle_deg(p->camera_from_rig.linear(), fresh->camera_from_rig.linear()), 1e-4);
   EXPECT_NEAR(p->rms_px, fresh->rms_px, 1e-6);
+  // Switched off, the prior is ignored: the very pose computed from scratch.
+  RigPoseOptions off;
+  off.use_prior = false;
+  const auto ignored = estimate_rig_pose(v.rig.world, ds, v.cam, off, p->camera_from_rig);
+  ASSERT_TRUE(ignored.has_value());
+  EXPECT_FALSE(ignored->from_prior);
+  EXPECT_TRUE(ignored->camera_from_rig.matrix() == fresh->camera_from_rig.matrix());
 }
 
 TEST(ArRigPose, APriorThatDoesNotFitFallsBackToTheCandidates) {

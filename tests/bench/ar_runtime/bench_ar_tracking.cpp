@@ -7,6 +7,7 @@
 
 #include <apriltag/apriltag.h>
 
+#include <chrono>
 #include <map>
 
 #include <opencv2/imgproc.hpp>
@@ -87,6 +88,51 @@ void BM_TrackerFrame(benchmark::State& state) {
   state.counters["devices"] = static_cast<double>(devices);
 }
 
+// The goal's ratio measured in pairs: every iteration runs raw detection and
+// the tracker on the same frame, in alternating order, and times each, so that
+// the host's slow drifts (other machines' load) fall on both alike. The
+// counter "ratio" is tracker time over raw time. Third argument: the pose
+// starts from the previous frame's (1, the default) or from IPPE candidates
+// every frame (0).
+void BM_TrackerOverRawPaired(benchmark::State& state) {
+  Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), kFrames);
+  TagDetector raw;
+  TrackerOptions options;
+  options.pose.use_prior = state.range(2) != 0;
+  RigTracker tracker(s.rig, s.cam, options);
+  using Clock = std::chrono::steady_clock;
+  Clock::duration raw_time{}, tracker_time{};
+  int64_t i = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = s.frames[static_cast<std::size_t>(i) % s.frames.size()];
+    image_u8_t im{f.cols, f.rows, static_cast<int32_t>(f.step[0]), f.data};
+    auto run_raw = [&] {
+      const auto t0 = Clock::now();
+      zarray_t* d = apriltag_detector_detect(raw.raw(), &im);
+      benchmark::DoNotOptimize(zarray_size(d));
+      apriltag_detections_destroy(d);
+      raw_time += Clock::now() - t0;
+    };
+    auto run_tracker = [&] {
+      const auto t0 = Clock::now();
+      benchmark::DoNotOptimize(tracker.process(f, i, static_cast<double>(i) / 30.0).devices.size());
+      tracker_time += Clock::now() - t0;
+    };
+    if (i % 2) {
+      run_raw();
+      run_tracker();
+    } else {
+      run_tracker();
+      run_raw();
+    }
+    ++i;
+  }
+  state.counters["ratio"] = std::chrono::duration<double>(tracker_time).count() /
+                            std::chrono::duration<double>(raw_time).count();
+  state.counters["raw_ms"] = 1e3 * std::chrono::duration<double>(raw_time).count() / static_cast<double>(i);
+  state.counters["tracker_ms"] = 1e3 * std::chrono::duration<double>(tracker_time).count() / static_cast<double>(i);
+}
+
 // The wrapper alone: apriltag through TagDetector::detect (corner order,
 // half-pixel shift, sorting), no pose.
 void BM_DetectorWrapper(benchmark::State& state) {
@@ -155,6 +201,7 @@ void BM_EndToEnd640(benchmark::State& state) {
 
 BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackerOverRawPaired)->Args({640, 480, 1})->Args({640, 480, 0})->Args({1280, 720, 1})->Args({1280, 720, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DetectorWrapper)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackDetections)->Args({640, 480})->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_RigPoses)->Args({640, 480, 1})->Args({640, 480, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();

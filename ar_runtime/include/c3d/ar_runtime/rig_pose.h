@@ -42,6 +42,9 @@ struct RigPoseOptions {
   /// poses; every visible tag counts in choosing among them and in the
   /// refinement.
   int candidate_tags = 2;
+  /// Start from the prior when one is given (false: candidates every frame,
+  /// each frame's pose independent of the ones before).
+  bool use_prior = true;
 };
 
 struct RigPose {
