@@ -1,6 +1,7 @@
 #include "c3d/ar_runtime/ar_records.h"
 
 #include "c3d/ar_runtime/ar_error.h"
+#include "c3d/ar_runtime/tracker_settings.h"
 
 namespace c3d::ar {
 
@@ -31,7 +32,8 @@ std::vector<TagDetection> detections_of(const journal::EventRecord& record) {
   return out;
 }
 
-journal::SessionHeader ar_session_header(const Rig& rig, const CameraModel& camera, const std::string& source) {
+journal::SessionHeader ar_session_header(const Rig& rig, const CameraModel& camera, const std::string& source,
+                                         const TrackerOptions* tracker) {
   journal::SessionHeader h;
   h.fields["program"] = "c3d-ar";
   h.fields["source"] = source;
@@ -42,6 +44,11 @@ journal::SessionHeader ar_session_header(const Rig& rig, const CameraModel& came
   devices.push_back(rig.camera_device);
   for (const auto& d : rig.devices) devices.push_back(d.name);
   h.fields["devices"] = devices;
+  if (tracker) {
+    TrackerOptions effective = *tracker;
+    effective.detector.family = rig.family;  // what the tracker's detector uses (rig_tracker.h)
+    h.fields["tracker"] = tracker_settings_to_json(effective);
+  }
   return h;
 }
 

@@ -114,8 +114,9 @@ struct Journal {
 RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& camera, const RunOptions& options,
                        Construction& construction) {
   RigTracker tracker(rig, camera, options.tracker);
-  Journal journal(options, ar_session_header(rig, camera, options.source_name.empty() ? source.describe()
-                                                                                            : options.source_name));
+  Journal journal(options, ar_session_header(rig, camera,
+                                             options.source_name.empty() ? source.describe() : options.source_name,
+                                             &options.tracker));
   ArSession session(tracker, construction, journal.sink(), options.session);
   const bool draw = options.show || !options.out_dir.empty() || !options.video_out.empty();
   std::unique_ptr<Overlay> overlay;

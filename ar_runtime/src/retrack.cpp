@@ -8,6 +8,7 @@
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/ar_records.h"
 #include "c3d/ar_runtime/exercise_start.h"
+#include "c3d/ar_runtime/tracker_settings.h"
 #include "c3d/ar_runtime/window_button_recovery.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/journal_recorder.h"
@@ -78,6 +79,18 @@ OldSession read_old_session(const journal::JournalReader& reader, const std::str
 
 }  // namespace
 
+TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header, const RetrackOptions& options,
+                                       const std::string& old_path) {
+  TrackerOptions t;
+  if (options.tracker)
+    t = *options.tracker;
+  else if (old_header.fields.contains("tracker"))
+    t = tracker_settings_from_json(old_header.fields["tracker"], old_path + " header: tracker");
+  if (options.static_camera) t.static_camera = *options.static_camera;
+  if (options.filter) t.filter = *options.filter;
+  return t;
+}
+
 RunSummary retrack_journal(const std::string& old_path, const std::string& new_path, const RetrackOptions& options,
                            Construction& construction) {
   if (!std::filesystem::exists(old_path)) throw ArError(old_path + ": no such journal");
@@ -90,6 +103,7 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
     throw ArError(old_path + ": " + e.what());
   }
   const OldSession old = read_old_session(*reader, old_path, options);
+  const TrackerOptions tracker_options = retrack_tracker_options(old.header, options, old_path);
   const Rig rig = options.rig ? *options.rig : old.rig;
   // The detections are the old family's ids in the old camera's pixels.
   if (rig.family != old.rig.family)
@@ -107,20 +121,20 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
   const std::string source = old_fields.contains("source") && old_fields["source"].is_string()
                                  ? old_fields["source"].get<std::string>()
                                  : old_path;
-  journal::SessionHeader header = ar_session_header(rig, old.camera, source);
+  journal::SessionHeader header = ar_session_header(rig, old.camera, source, &tracker_options);
   for (const char* carried : {"student", "exercise", "given"})
     if (old.header.fields.contains(carried)) header.fields[carried] = old.header.fields[carried];
   nlohmann::ordered_json from;
   from["from"] = old_path;
   from["from_final_hash"] = old.final_hash ? nlohmann::ordered_json(*old.final_hash) : nlohmann::ordered_json();
-  from["static_camera"] = options.tracker.static_camera;
-  from["filter"] = options.tracker.filter;
+  from["static_camera"] = tracker_options.static_camera;
+  from["filter"] = tracker_options.filter;
   header.fields[kRetrackHeaderKey] = from;
 
   journal::RecorderOptions ro;
   ro.samples_when_full = journal::FullPolicy::Block;  // not live: lose nothing, the same journal every time
   journal::Recorder recorder(std::make_unique<journal::SqliteJournalWriter>(new_path), header, ro);
-  RigTracker tracker(rig, old.camera, options.tracker);
+  RigTracker tracker(rig, old.camera, tracker_options);
   ArSessionOptions session_options = options.session;
   session_options.given = old.given;  // the exercise's objects again, as the first commands
   ArSession session(tracker, construction, [&](const journal::Record& r) { recorder.record(r); }, session_options);

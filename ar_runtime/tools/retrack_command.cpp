@@ -10,7 +10,7 @@ namespace {
 
 struct RetrackArgs {
   std::string old_journal, out, rig, calib;
-  bool static_camera = false, no_filter = false;
+  bool static_camera = false, moving_camera = false, filter = false, no_filter = false;
 };
 
 int retrack(const RetrackArgs& a) {
@@ -18,8 +18,9 @@ int retrack(const RetrackArgs& a) {
     RetrackOptions o;
     if (!a.rig.empty()) o.rig = read_rig_file(a.rig);
     if (!a.calib.empty()) o.camera = read_camera_file(a.calib);
-    o.tracker.static_camera = a.static_camera;
-    o.tracker.filter = !a.no_filter;
+    // Unless told otherwise, the session is re-tracked as its header says it was tracked.
+    if (a.static_camera || a.moving_camera) o.static_camera = a.static_camera;
+    if (a.filter || a.no_filter) o.filter = a.filter;
     Construction construction;
     print_summary(std::cout, retrack_journal(a.old_journal, a.out, o, construction));
     return 0;
@@ -38,8 +39,11 @@ void add_retrack_command(CLI::App& app) {
   cmd->add_option("-o,--out", a->out, "The new journal (a new .sqlite file; never overwritten)")->required();
   cmd->add_option("--rig", a->rig, "A rig file instead of the old header's (e.g. a corrected tip offset)");
   cmd->add_option("--calib", a->calib, "A camera file instead of the old header's");
-  cmd->add_flag("--static-camera", a->static_camera, "The camera stood still (on the table)");
-  cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing");
+  auto* fixed = cmd->add_flag("--static-camera", a->static_camera,
+                              "The camera stood still (on the table); default: as the old header's tracker says");
+  cmd->add_flag("--moving-camera", a->moving_camera, "The camera moved (on the head)")->excludes(fixed);
+  auto* unfiltered = cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing; default: as the old header says");
+  cmd->add_flag("--filter", a->filter, "One Euro smoothing")->excludes(unfiltered);
   cmd->callback([a] { set_exit_code(retrack(*a)); });
 }
 

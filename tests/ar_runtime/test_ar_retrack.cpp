@@ -227,6 +227,45 @@ TEST(ArRetrack, ReTrackingAReTrackGivesTheSameRecords) {
   EXPECT_EQ(b2.header["retrack"]["from_final_hash"], b.header["retrack"]["from_final_hash"]);
 }
 
+TEST(ArRetrack, ATableCameraSessionIsReTrackedAsOneWithoutBeingToldAgain) {
+  // The run's header records its tracker settings; a re-track uses them
+  // unless a flag says otherwise.
+  ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
+  TempDir dir;
+  Script().write_frames(dir / "frames");
+  ASSERT_EQ(run(kTool + " run --images " + (dir / "frames") + " --calib " + kCam + " --rig " + kRig +
+                " --static-camera --no-filter --record " + (dir / "old.sqlite"))
+                .code,
+            0);
+  const Exported a = exported(dir / "old.sqlite", true);
+  EXPECT_EQ(a.header["tracker"]["static_camera"], true);
+  EXPECT_EQ(a.header["tracker"]["filter"], false);
+  EXPECT_EQ(a.header["tracker"]["detector"]["family"], "tag36h11");
+  ASSERT_EQ(run(kTool + " retrack " + (dir / "old.sqlite") + " -o " + (dir / "as_recorded.sqlite")).code, 0);
+  const Exported same = exported(dir / "as_recorded.sqlite");
+  EXPECT_EQ(same.records, a.records);
+  EXPECT_EQ(same.header["tracker"], a.header["tracker"]);
+  EXPECT_EQ(same.header["retrack"]["static_camera"], true);
+  EXPECT_EQ(same.header["retrack"]["filter"], false);
+  // Told otherwise: a moving, filtered camera tracks the same detections differently.
+  ASSERT_EQ(run(kTool + " retrack " + (dir / "old.sqlite") + " -o " + (dir / "moving.sqlite") +
+                " --moving-camera --filter")
+                .code,
+            0);
+  const Exported moving = exported(dir / "moving.sqlite");
+  EXPECT_EQ(moving.header["tracker"]["static_camera"], false);
+  EXPECT_EQ(moving.header["tracker"]["filter"], true);
+  EXPECT_NE(moving.records, a.records);
+  // Contradicting flags are a usage error.
+  EXPECT_EQ(run(kTool + " retrack " + (dir / "old.sqlite") + " -o " + (dir / "x.sqlite") +
+                " --static-camera --moving-camera")
+                .code,
+            2);
+  EXPECT_EQ(run(kTool + " retrack " + (dir / "old.sqlite") + " -o " + (dir / "x.sqlite") + " --filter --no-filter").code,
+            2);
+  EXPECT_FALSE(fs::exists(dir / "x.sqlite"));
+}
+
 /// A journal with an AR header and these records, written in-process.
 void write_journal(const std::string& path, const journal::SessionHeader& header,
                    const std::vector<journal::Record>& records) {
@@ -344,6 +383,16 @@ TEST(ArRetrack, BadJournalsAndOutputsAreErrorsNamingTheFileAndUsageExits2) {
   EXPECT_NE(malformed.out.find("bad.sqlite: record 2 (ar_frame"), std::string::npos) << malformed.out;
   EXPECT_NE(malformed.out.find("four corners"), std::string::npos) << malformed.out;
   EXPECT_FALSE(fs::exists(dir / "x.sqlite"));  // checked before anything is written
+  // A malformed "tracker" in the header: named, and nothing written.
+  auto bad_tracker = header;
+  bad_tracker.fields["tracker"] = {{"position_filter", {{"min_cutoff", -1}}}};
+  write_journal(dir / "bad_tracker.sqlite", bad_tracker, {frame_of({0})});
+  const ToolRun settings = run(kTool + " retrack " + (dir / "bad_tracker.sqlite") + " -o " + (dir / "x.sqlite"));
+  EXPECT_EQ(settings.code, 1);
+  EXPECT_NE(settings.out.find("bad_tracker.sqlite header: tracker.position_filter.min_cutoff: must be more than 0"),
+            std::string::npos)
+      << settings.out;
+  EXPECT_FALSE(fs::exists(dir / "x.sqlite"));
   // An existing output is never overwritten.
   write_journal(dir / "good.sqlite", header, {frame_of({0})});
   std::ofstream(dir / "taken.sqlite") << "mine";

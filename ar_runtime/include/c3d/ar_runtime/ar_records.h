@@ -28,7 +28,9 @@ journal::EventRecord tracking_record(const TrackedFrame& f, const TrackingEvent&
 std::vector<TagDetection> detections_of(const journal::EventRecord& record);
 
 /// Header fields {"program": "c3d-ar", "source",
-/// "camera" (the calibration), "rig", "users": [0], "devices": [...]}.
-journal::SessionHeader ar_session_header(const Rig& rig, const CameraModel& camera, const std::string& source);
+/// "camera" (the calibration), "rig", "users": [0], "devices": [...]}, and
+/// "tracker" (tracker_settings.h) when the session is tracked.
+journal::SessionHeader ar_session_header(const Rig& rig, const CameraModel& camera, const std::string& source,
+                                         const TrackerOptions* tracker = nullptr);
 
 }  // namespace c3d::ar

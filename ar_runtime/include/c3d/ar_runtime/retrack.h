@@ -14,19 +14,31 @@
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/rig_tracker.h"
 #include "c3d/core/construction.h"
+#include "c3d/core/journal/records.h"
 
 namespace c3d::ar {
 
 struct RetrackOptions {
   std::optional<Rig> rig;             // instead of the old header's
   std::optional<CameraModel> camera;  // instead of the old header's
-  TrackerOptions tracker;
+  /// Instead of the old header's "tracker" settings (tracker_settings.h;
+  /// the defaults for a journal whose header has none).
+  std::optional<TrackerOptions> tracker;
+  /// Set on top of those: a table camera, the One Euro filters on or off.
+  std::optional<bool> static_camera, filter;
   ArSessionOptions session;
 };
+
+/// The tracker settings a re-track uses: options.tracker, else the old
+/// header's "tracker", else the defaults; then static_camera and filter.
+/// Throws ArError for a malformed "tracker" field.
+TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header, const RetrackOptions& options,
+                                       const std::string& old_path);
 
 /// The header field that says where a journal was re-tracked from:
 /// {"from": OLD (as given), "from_final_hash": the old journal's last
 /// recorded state hash (null without commands), "static_camera", "filter"}.
+/// The new header's "tracker" holds the settings it was re-tracked with.
 inline constexpr const char* kRetrackHeaderKey = "retrack";
 
 /// Re-tracks `old_path` into the new journal `new_path` (never overwritten),

@@ -1,0 +1,29 @@
+#pragma once
+// The tracker's settings as a run's header records them ("tracker"), so that
+// `c3d-ar retrack` re-runs an old session as it was tracked (a table camera
+// stays a table camera, the filters keep their cutoffs) without being told
+// again, and a teacher can read how a session was tracked.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "c3d/ar_runtime/rig_tracker.h"
+
+namespace c3d::ar {
+
+/// {"static_camera", "filter", "position_filter": {"min_cutoff", "beta",
+/// "d_cutoff"}, "rotation_filter": {...}, "lost_after_frames", "pose":
+/// {"max_rms_px", "refine", "border_margin_px", "outlier_tag_rms_px",
+/// "candidate_tags", "use_prior"}, "detector": {"family", "quad_decimate",
+/// "quad_sigma", "refine_edges", "decode_sharpening", "max_hamming"}}.
+/// The detector's thread count is left out: it changes speed, not results.
+/// An unbounded limit (max_rms_px, outlier_tag_rms_px) is written as null.
+nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& options);
+
+/// The settings of a header's "tracker"; a key left out keeps its default
+/// (journals may come from older runtimes). Throws ArError naming `where` and
+/// the key for a wrong type or a value the tracker refuses (a cutoff that is
+/// not positive, lost_after_frames < 1, ...).
+TrackerOptions tracker_settings_from_json(const nlohmann::ordered_json& j, const std::string& where);
+
+}  // namespace c3d::ar

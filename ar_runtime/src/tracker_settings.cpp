@@ -1,0 +1,135 @@
+#include "c3d/ar_runtime/tracker_settings.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <type_traits>
+
+#include "c3d/ar_runtime/ar_error.h"
+
+namespace c3d::ar {
+namespace {
+
+std::string shortest(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+nlohmann::ordered_json limit_json(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); }
+
+nlohmann::ordered_json filter_json(const OneEuroParams& p) {
+  return {{"min_cutoff", p.min_cutoff}, {"beta", p.beta}, {"d_cutoff", p.d_cutoff}};
+}
+
+/// Reads the keys of one JSON object into settings, each with its check.
+class Fields {
+ public:
+  Fields(const nlohmann::ordered_json& j, std::string where) : j_(j), where_(std::move(where)) {
+    if (!j_.is_object()) throw ArError(where_ + ": must be an object");
+  }
+  const nlohmann::ordered_json* child(const char* key) const { return j_.contains(key) ? &j_[key] : nullptr; }
+  std::string where(const char* key) const { return where_ + "." + key; }
+
+  void flag(const char* key, bool& out) const {
+    if (const auto* v = child(key)) {
+      if (!v->is_boolean()) throw ArError(where(key) + ": must be true or false");
+      out = v->get<bool>();
+    }
+  }
+  template <class T>
+  void number(const char* key, T& out, double low, bool low_inclusive) const {
+    if (const auto* v = child(key)) {
+      if (!v->is_number()) throw ArError(where(key) + ": must be a number");
+      const double x = v->get<double>();
+      const bool ok = std::isfinite(x) && (low_inclusive ? x >= low : x > low);
+      if (!ok) throw ArError(where(key) + ": must be " + (low_inclusive ? "at least " : "more than ") + shortest(low));
+      if constexpr (std::is_integral_v<T>) {
+        if (x != std::floor(x)) throw ArError(where(key) + ": must be an integer");
+      }
+      out = static_cast<T>(x);
+    }
+  }
+  /// A limit: JSON has no infinity, so "no limit" is written and read as null.
+  void limit(const char* key, double& out) const {
+    if (const auto* v = child(key); v && v->is_null()) {
+      out = std::numeric_limits<double>::infinity();
+      return;
+    }
+    number(key, out, 0, false);
+  }
+  void text(const char* key, std::string& out) const {
+    if (const auto* v = child(key)) {
+      if (!v->is_string()) throw ArError(where(key) + ": must be a string");
+      out = v->get<std::string>();
+    }
+  }
+
+ private:
+  const nlohmann::ordered_json& j_;
+  std::string where_;
+};
+
+void read_filter(const Fields& f, const char* key, OneEuroParams& p) {
+  if (const auto* v = f.child(key)) {
+    const Fields g(*v, f.where(key));
+    g.number("min_cutoff", p.min_cutoff, 0, false);
+    g.number("beta", p.beta, 0, true);
+    g.number("d_cutoff", p.d_cutoff, 0, false);
+  }
+}
+
+}  // namespace
+
+nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& o) {
+  nlohmann::ordered_json j;
+  j["static_camera"] = o.static_camera;
+  j["filter"] = o.filter;
+  j["position_filter"] = filter_json(o.position_filter);
+  j["rotation_filter"] = filter_json(o.rotation_filter);
+  j["lost_after_frames"] = o.lost_after_frames;
+  j["pose"] = {{"max_rms_px", limit_json(o.pose.max_rms_px)},
+               {"refine", o.pose.refine},
+               {"border_margin_px", o.pose.border_margin_px},
+               {"outlier_tag_rms_px", limit_json(o.pose.outlier_tag_rms_px)},
+               {"candidate_tags", o.pose.candidate_tags},
+               {"use_prior", o.pose.use_prior}};
+  j["detector"] = {{"family", o.detector.family},
+                   {"quad_decimate", o.detector.quad_decimate},
+                   {"quad_sigma", o.detector.quad_sigma},
+                   {"refine_edges", o.detector.refine_edges},
+                   {"decode_sharpening", o.detector.decode_sharpening},
+                   {"max_hamming", o.detector.max_hamming}};
+  return j;
+}
+
+TrackerOptions tracker_settings_from_json(const nlohmann::ordered_json& j, const std::string& where) {
+  TrackerOptions o;
+  const Fields f(j, where);
+  f.flag("static_camera", o.static_camera);
+  f.flag("filter", o.filter);
+  read_filter(f, "position_filter", o.position_filter);
+  read_filter(f, "rotation_filter", o.rotation_filter);
+  f.number("lost_after_frames", o.lost_after_frames, 1, true);
+  if (const auto* v = f.child("pose")) {
+    const Fields p(*v, f.where("pose"));
+    p.limit("max_rms_px", o.pose.max_rms_px);
+    p.flag("refine", o.pose.refine);
+    p.number("border_margin_px", o.pose.border_margin_px, -1e9, true);
+    p.limit("outlier_tag_rms_px", o.pose.outlier_tag_rms_px);
+    p.number("candidate_tags", o.pose.candidate_tags, 1, true);
+    p.flag("use_prior", o.pose.use_prior);
+  }
+  if (const auto* v = f.child("detector")) {
+    const Fields d(*v, f.where("detector"));
+    d.text("family", o.detector.family);
+    d.number("quad_decimate", o.detector.quad_decimate, 1, true);
+    d.number("quad_sigma", o.detector.quad_sigma, 0, true);
+    d.flag("refine_edges", o.detector.refine_edges);
+    d.number("decode_sharpening", o.detector.decode_sharpening, 0, true);
+    d.number("max_hamming", o.detector.max_hamming, 0, true);
+  }
+  return o;
+}
+
+}  // namespace c3d::ar
