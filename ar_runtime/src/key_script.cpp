@@ -42,6 +42,9 @@ interaction::KeyEvent parse_line(const std::string& text, const std::string& whe
   if (!j["t"].is_number()) throw ArError(where + ": \"t\" is not a number (seconds)");
   k.t = j["t"].get<double>();
   if (!std::isfinite(k.t) || k.t < 0) throw ArError(where + ": t " + fmt(k.t) + " is not a time >= 0");
+  if (k.t > kMaxKeyTime)
+    throw ArError(where + ": t " + fmt(k.t) + " is more than a day (" + fmt(kMaxKeyTime) +
+                  " s; t is in seconds from the session's start)");
   if (k.t < previous_t)
     throw ArError(where + ": t " + fmt(k.t) + " is before the previous key's " + fmt(previous_t) +
                   " (keys are in time order)");
@@ -67,6 +70,7 @@ class ScriptKeySource final : public KeySource {
     p.quit = next_ == keys_.size();
     return p;
   }
+
 
  private:
   std::vector<interaction::KeyEvent> keys_;

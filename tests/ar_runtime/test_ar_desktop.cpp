@@ -174,6 +174,11 @@ TEST(ArDesktop, KeyFileErrorsNameTheLine) {
   EXPECT_NE(error_of(ok + "{\"t\": 1, \"key\": \"left\", \"user\": 1}\n").find("k.jsonl:2: unknown field \"user\""),
             std::string::npos);
   EXPECT_NE(error_of("\n# nothing\n").find("k.jsonl: no keys"), std::string::npos);
+  // A time beyond a day (milliseconds, say) would have the loop walk 3e10 frames.
+  EXPECT_NE(error_of(ok + "{\"t\": 1e9, \"key\": \"left\"}\n").find("k.jsonl:2: t 1e+09 is more than a day (86400 s"),
+            std::string::npos)
+      << error_of(ok + "{\"t\": 1e9, \"key\": \"left\"}\n");
+  EXPECT_EQ(error_of(ok + "{\"t\": 86400, \"key\": \"left\"}\n"), "no error");
   // Times may repeat (two keys in one instant), and down defaults to true.
   std::istringstream in(ok + "{\"t\": 0, \"key\": \"space\", \"down\": false}\n{\"t\": 0, \"key\": \"space\"}\n");
   const auto keys = parse_key_script(in, "k.jsonl");

@@ -10,7 +10,7 @@
 // Key file (docs/ar.md): JSON Lines, one key event a line,
 //   {"t": 0.5, "key": "right"}
 //   {"t": 1.0, "key": "space", "down": true}
-// t in seconds (finite, >= 0, never before the previous line's), key one of
+// t in seconds (finite, >= 0, at most kMaxKeyTime, never before the previous line's), key one of
 // desktop_keys.h's names, down optional (default true; key-up only matters
 // for space). Blank lines and lines starting with '#' are skipped. Any other
 // field, a missing one or a wrong type is an error naming FILE:LINE.
@@ -24,6 +24,12 @@
 #include "c3d/core/interaction/desktop_rig.h"
 
 namespace c3d::ar {
+
+/// A key file is one session: a key after a day (seconds) is a mistake (a
+/// time in milliseconds, say), refused with its line. (The desktop loop walks
+/// every frame span up to the last key: a day at 30 fps is 2.6 million cheap
+/// polls when nothing is drawn; t = 1e9 would have been 3e10.)
+inline constexpr double kMaxKeyTime = 86400.0;
 
 struct KeyPoll {
   std::vector<interaction::KeyEvent> keys;  // in time order
