@@ -307,5 +307,24 @@ TEST(ArDesktop, TheRealWindowDrivenByKeyPressesUnderXvfbJournalsThePredictedPoin
   EXPECT_NE(replay.out.find(hash_line(r.out)), std::string::npos) << replay.out;
 }
 
+TEST(ArDesktop, EscapeInTheRealWindowQuits) {
+  // The window backend's own Escape code (Qt's 0x01000000 or 27, GTK's 27
+  // with modifier bits) ends the run: else only the timeout would.
+  ASSERT_TRUE(fs::exists(kArTool)) << "build the c3d-ar target";
+  if (!test::has_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::has_program("xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool)";
+  c3d::test::TempDir dir;
+  const std::string log = (dir.path() / "run.txt").string();
+  const std::string sh = "timeout 60 " + kArTool + " run --desktop --show --calib " + kCamera640 +
+                         " --max-frames 100000 --record " + (dir.path() / "s.sqlite").string() + " > " + log +
+                         " 2>&1 & pid=$!; win=$(timeout 30 xdotool search --sync --name '^c3d-ar$' | head -1); " +
+                         "if [ -n \"$win\" ]; then xdotool windowfocus --sync $win; sleep 0.5; xdotool key Escape; " +
+                         "else kill $pid; fi; wait $pid; echo exit $?; cat " + log;
+  std::ofstream(dir.path() / "drive.sh") << sh << "\n";
+  const ToolRun r = run_tool(test::under_xvfb("sh " + (dir.path() / "drive.sh").string()));
+  EXPECT_NE(r.out.find("exit 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("commands 0"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace c3d::ar

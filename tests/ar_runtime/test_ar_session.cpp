@@ -212,9 +212,33 @@ TEST(ArDesktopKeys, OpenCvKeyCodesMapToTheDesktopRigsKeys) {
   EXPECT_TRUE(is_quit_key(27));
   EXPECT_TRUE(is_quit_key('q'));
   EXPECT_FALSE(is_quit_key('w'));
+  EXPECT_FALSE(is_quit_key(-1));
   ToggleButton space;
   EXPECT_TRUE(space.press());
   EXPECT_FALSE(space.press());
+}
+
+TEST(ArDesktopKeys, GtkCodesWithModifierBitsAndQtSpecialKeysMapAsTheyShould) {
+  // OpenCV's GTK backend returns keysym | modifier state << 16.
+  constexpr int kShift = 0x1 << 16, kCapsLock = 0x2 << 16, kNumLock = 0x10 << 16;
+  EXPECT_EQ(desktop_key_name(0xff51 | kNumLock), "left");
+  EXPECT_EQ(desktop_key_name(0xff55 | kNumLock | kCapsLock), "page_up");
+  EXPECT_EQ(desktop_key_name(' ' | kCapsLock), "space");
+  EXPECT_EQ(desktop_key_name('W' | kShift), "w");
+  EXPECT_EQ(desktop_key_name('1' | kNumLock), "1");
+  EXPECT_FALSE(desktop_key_name('x' | kNumLock).has_value());
+  EXPECT_TRUE(is_quit_key(27 | kNumLock));
+  EXPECT_TRUE(is_quit_key('Q' | kShift | kCapsLock));
+  EXPECT_FALSE(is_quit_key('w' | kNumLock));
+  // Qt: Escape is 0x01000000; F1 (0x01000030) and F2 are not '0' and '1',
+  // Shift alone (0x01000020) is not the space bar.
+  EXPECT_TRUE(is_quit_key(0x01000000));
+  EXPECT_FALSE(desktop_key_name(0x01000030).has_value());
+  EXPECT_FALSE(desktop_key_name(0x01000031).has_value());
+  EXPECT_FALSE(desktop_key_name(0x01000020).has_value());
+  EXPECT_FALSE(is_quit_key(0x01000051));  // Qt's F34, not 'Q'
+  // No key within the wait is -1: not GTK's Delete (0xffff).
+  EXPECT_FALSE(desktop_key_name(-1).has_value());
 }
 
 TEST(ArDesktopKeys, TheInteractionDocsExampleTurnsPointModeOnThroughTheSession) {
