@@ -1,4 +1,6 @@
 #include <chrono>
+#include <functional>
+#include <string>
 
 #include <opencv2/videoio.hpp>
 
@@ -15,12 +17,16 @@ Clock steady_clock_seconds() {
 
 namespace {
 
+/// A live source: a device, or a stream that some other machine feeds.
 class CameraSource final : public FrameSource {
  public:
-  CameraSource(int index, int width, int height, Clock clock) : index_(index), clock_(std::move(clock)) {
+  /// `open` opens capture_; `name` is what describe() says.
+  CameraSource(std::string name, const std::function<bool(cv::VideoCapture&)>& open, int width, int height,
+               Clock clock)
+      : name_(std::move(name)), clock_(std::move(clock)) {
     if (!clock_) clock_ = steady_clock_seconds();
-    if (!capture_.open(index) || !capture_.isOpened())
-      throw ArError("camera " + std::to_string(index) + " does not open (is it connected, is it busy?)");
+    if (!open(capture_) || !capture_.isOpened())
+      throw ArError(name_ + " does not open (is it connected, is it busy, is the address right?)");
     if (width > 0) capture_.set(cv::CAP_PROP_FRAME_WIDTH, width);
     if (height > 0) capture_.set(cv::CAP_PROP_FRAME_HEIGHT, height);
   }
@@ -33,12 +39,12 @@ class CameraSource final : public FrameSource {
     f.index = count_++;
     return f;
   }
-  std::string describe() const override { return "camera " + std::to_string(index_); }
+  std::string describe() const override { return name_; }
   bool is_live() const override { return true; }
   double fps() const override { return capture_.get(cv::CAP_PROP_FPS); }
 
  private:
-  int index_;
+  std::string name_;
   Clock clock_;
   mutable cv::VideoCapture capture_;
   std::optional<double> origin_;
@@ -48,7 +54,21 @@ class CameraSource final : public FrameSource {
 }  // namespace
 
 std::unique_ptr<FrameSource> open_camera(int index, int width, int height, Clock clock) {
-  return std::make_unique<CameraSource>(index, width, height, std::move(clock));
+  return std::make_unique<CameraSource>(
+      "camera " + std::to_string(index), [index](cv::VideoCapture& c) { return c.open(index); }, width, height,
+      std::move(clock));
+}
+
+std::unique_ptr<FrameSource> open_camera_stream(const std::string& url, int width, int height, Clock clock) {
+  if (url.empty()) throw ArError("camera stream: the address is empty");
+  return std::make_unique<CameraSource>(
+      "camera stream " + url,
+      [&url](cv::VideoCapture& c) {
+        // An address (http://, rtsp://) is FFmpeg's to open; anything else (a
+        // GStreamer pipeline) goes to whichever backend takes it.
+        return c.open(url, url.find("://") != std::string::npos ? cv::CAP_FFMPEG : cv::CAP_ANY);
+      },
+      width, height, std::move(clock));
 }
 
 }  // namespace c3d::ar

@@ -11,7 +11,7 @@ namespace {
 
 struct RunArgs {
   int camera = -1;
-  std::string video, images, calib, rig, record, out, video_out, save_camera, keys, exercise, student;
+  std::string camera_url, video, images, calib, rig, record, out, video_out, save_camera, keys, exercise, student;
   bool desktop = false, show = false, no_latency = false, static_camera = false, no_filter = false;
   double fps = 30;
   int64_t max_frames = -1;
@@ -50,6 +50,7 @@ int run(const RunArgs& a) {
       const Rig rig = read_rig_file(a.rig);
       std::unique_ptr<FrameSource> source;
       if (a.camera >= 0) source = open_camera(a.camera, camera.width, camera.height);
+      else if (!a.camera_url.empty()) source = open_camera_stream(a.camera_url, camera.width, camera.height);
       else if (!a.video.empty()) source = open_video_file(a.video);
       else source = open_image_folder(a.images, a.fps);
       s = run_tracked(*source, rig, camera, o, construction);
@@ -68,13 +69,17 @@ void add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Track a camera, a video or images (or the keyboard) into a session");
   auto* cam = cmd->add_option("--camera", a->camera, "Camera device index (OpenCV VideoCapture)");
+  auto* url = cmd->add_option("--camera-url", a->camera_url,
+                              "A live camera by address: an IP camera or a phone's camera app (http://HOST:PORT/video, "
+                              "rtsp://...)");
   auto* vid = cmd->add_option("--video", a->video, "A video file (its own frame times)");
   auto* img = cmd->add_option("--images", a->images, "A folder of images in name order (frame i at i/fps)");
   auto* desk = cmd->add_flag("--desktop", a->desktop,
                              "No camera: the keyboard drives pen and PIP (needs --show or --keys)");
   cmd->add_option("--keys", a->keys, "Desktop mode's keys from a key file (JSON Lines, docs/ar.md); no window needed")
       ->needs(desk);
-  cam->excludes(vid, img, desk);
+  cam->excludes(url, vid, img, desk);
+  url->excludes(vid, img, desk);
   vid->excludes(img, desk);
   img->excludes(desk);
   cmd->add_option("--calib", a->calib, "Camera file (OpenCV YAML, c3d-ar calibrate)");
@@ -92,8 +97,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--static-camera", a->static_camera, "The camera stands still (on the table)");
   cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing");
   cmd->callback([a] {
-    if (a->camera < 0 && a->video.empty() && a->images.empty() && !a->desktop) {
-      std::cerr << "c3d-ar run: one of --camera, --video, --images or --desktop is needed\n";
+    if (a->camera < 0 && a->camera_url.empty() && a->video.empty() && a->images.empty() && !a->desktop) {
+      std::cerr << "c3d-ar run: one of --camera, --camera-url, --video, --images or --desktop is needed\n";
       set_exit_code(2);
       return;
     }

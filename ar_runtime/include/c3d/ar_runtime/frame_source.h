@@ -26,7 +26,7 @@ class FrameSource {
   /// The next frame, or nullopt at the end (a file) or when the device stops.
   /// Throws ArError for a frame that cannot be read (naming it).
   virtual std::optional<Frame> next() = 0;
-  /// "camera 0", "video clip.mp4", "images DIR", "null".
+  /// "camera 0", "camera stream URL", "video clip.mp4", "images DIR", "null".
   virtual std::string describe() const = 0;
   /// True for a camera: times come from a clock, frames may be skipped.
   virtual bool is_live() const { return false; }
@@ -41,6 +41,13 @@ Clock steady_clock_seconds();
 /// OpenCV VideoCapture by device index; width/height 0 keep the device's
 /// default. Throws ArError if it does not open.
 std::unique_ptr<FrameSource> open_camera(int index, int width = 0, int height = 0, Clock clock = {});
+/// A live camera by address: an IP camera or a phone's camera app
+/// ("http://10.0.0.5:8080/video", "rtsp://..."), or a GStreamer pipeline
+/// ending in appsink; anything cv::VideoCapture opens by name. Live like a
+/// device: frame times from `clock`, not from the stream. Throws ArError if
+/// it does not open.
+std::unique_ptr<FrameSource> open_camera_stream(const std::string& url, int width = 0, int height = 0,
+                                                Clock clock = {});
 /// A video file; frame times from the file (CAP_PROP_POS_MSEC), or i / fps
 /// where the container gives none. Throws ArError if it does not open.
 std::unique_ptr<FrameSource> open_video_file(const std::string& path);
