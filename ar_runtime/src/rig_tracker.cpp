@@ -21,7 +21,7 @@ TrackedFrame RigTracker::process(const cv::Mat& image, int64_t index, double t) 
   if (image.cols != camera_.width || image.rows != camera_.height)
     throw ArError("frame " + std::to_string(index) + " is " + std::to_string(image.cols) + "x" +
                   std::to_string(image.rows) + ", the camera file says " + std::to_string(camera_.width) +
-                  "x" + std::to_string(camera_.height));
+                  "x" + std::to_string(camera_.height) + " (calibrate at the size the camera delivers)");
   return process_detections(detector_.detect(image), index, t);
 }
 

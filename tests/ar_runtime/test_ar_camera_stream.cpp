@@ -179,5 +179,25 @@ TEST(ArCameraStream, RunTracksALiveStreamIntoAJournalThatReplays) {
             2);
 }
 
+TEST(ArCameraStream, AStreamOfAnotherSizeThanTheCalibrationIsAnErrorAndTheJournalStaysIntact) {
+  // A camera that ignores the requested size: the run stops at its first
+  // frame with a message saying both sizes; what was journaled verifies.
+  ASSERT_TRUE(fs::exists(test::kArTool)) << "build the c3d-ar target";
+  const std::string rig_file = std::string(C3D_SOURCE_DIR) + "/recordings/ar/example_rig.json";
+  const std::string cam_file = std::string(C3D_SOURCE_DIR) + "/recordings/ar/webcam_640x480_uncalibrated.yml";
+  MjpegServer server(as_jpegs(desk_frames(read_rig_file(rig_file), test::test_camera(1280, 720), 3)));
+  c3d::test::TempDir dir;
+  const std::string journal = (dir.path() / "wrong.sqlite").string();
+  const test::ToolRun r = test::run_tool(test::kArTool + " run --camera-url " + server.url() + " --calib " + cam_file +
+                                         " --rig " + rig_file + " --record " + journal);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("frame 0 is 1280x720, the camera file says 640x480 (calibrate at the size the camera delivers)"),
+            std::string::npos)
+      << r.out;
+  ASSERT_TRUE(fs::exists(journal));
+  const auto verify = c3d::test::run_c3d("journal verify " + journal, dir);
+  EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
+}
+
 }  // namespace
 }  // namespace c3d::ar
