@@ -1,5 +1,5 @@
 // c3d-ar: the live AR runtime's command line (thin: parsing and exit codes).
-//   c3d-ar calibrate IMAGES... -o camera.yml [--board 9x6] [--square 0.025]
+//   c3d-ar calibrate IMAGES... -o camera.yml [--board 9x6] [--square 0.025] | [--rig RIG.json [--min-tags 4]]
 //   c3d-ar run (--camera N | --camera-url URL | --video FILE | --images DIR | --desktop) --calib camera.yml --rig rig.json
 //              [--record SESSION.sqlite] [--show | --out DIR | --video-out FILE] ...
 //   c3d-ar synth-video SESSION --rig rig.json --calib camera.yml -o DIR|FILE [--fps 30] [--eye x,y,z --target x,y,z]

@@ -18,15 +18,12 @@ struct CalibrateArgs {
   std::string output;
   std::string board = "9x6";
   double square = 0.025;
+  std::string rig;  // calibrate from this rig's world board of tags instead
+  int min_tags = 4;
 };
 
 int run_calibrate(const CalibrateArgs& a) {
   try {
-    ChessboardSpec spec;
-    spec.square = a.square;
-    const auto x = a.board.find('x');
-    if (x == std::string::npos) throw ArError("--board must be COLSxROWS of inner corners, e.g. 9x6");
-    spec.inner_corners = cv::Size(std::stoi(a.board.substr(0, x)), std::stoi(a.board.substr(x + 1)));
     std::vector<std::string> files;
     for (const auto& in : a.inputs) {
       if (std::filesystem::is_directory(in)) {
@@ -45,7 +42,22 @@ int run_calibrate(const CalibrateArgs& a) {
       if (im.empty()) throw ArError(f + ": not an image (or unreadable)");
       images.push_back(im);
     }
-    const CalibrationResult r = calibrate_chessboard(images, files, spec);
+    CalibrationResult r;
+    if (!a.rig.empty()) {
+      const Rig rig = read_rig_file(a.rig);
+      TagBoardSpec spec;
+      spec.tags = rig.world;
+      spec.family = rig.family;
+      spec.min_tags = a.min_tags;
+      r = calibrate_tag_board(images, files, spec);
+    } else {
+      ChessboardSpec spec;
+      spec.square = a.square;
+      const auto x = a.board.find('x');
+      if (x == std::string::npos) throw ArError("--board must be COLSxROWS of inner corners, e.g. 9x6");
+      spec.inner_corners = cv::Size(std::stoi(a.board.substr(0, x)), std::stoi(a.board.substr(x + 1)));
+      r = calibrate_chessboard(images, files, spec);
+    }
     write_camera_file(a.output, r.camera);
     for (std::size_t i = 0; i < r.used.size(); ++i)
       std::cout << r.used[i] << ": board found, RMS " << r.view_errors[i] << " px\n";
@@ -66,11 +78,17 @@ void set_exit_code(int code) { g_exit = code; }
 
 void add_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<CalibrateArgs>();
-  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate a camera from chessboard images (OpenCV)");
-  cmd->add_option("images", args->inputs, "Chessboard images (or folders of them)")->required();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate a camera from chessboard (or tag board) images (OpenCV)");
+  cmd->add_option("images", args->inputs, "Chessboard or tag board images (or folders of them)")->required();
   cmd->add_option("-o,--output", args->output, "Camera file to write (OpenCV YAML)")->required();
-  cmd->add_option("--board", args->board, "Inner corners COLSxROWS (default 9x6)");
-  cmd->add_option("--square", args->square, "Edge of a square in metres (default 0.025)");
+  auto* square = cmd->add_option("--square", args->square, "Edge of a square in metres (default 0.025)");
+  auto* board = cmd->add_option("--board", args->board, "Inner corners COLSxROWS (default 9x6)");
+  auto* rig = cmd->add_option("--rig", args->rig,
+                              "Calibrate from this rig's world board of AprilTags (printed with print-rig) instead "
+                              "of a chessboard");
+  rig->excludes(square, board);
+  cmd->add_option("--min-tags", args->min_tags, "With --rig: a view counts with at least this many board tags (default 4)")
+      ->needs(rig);
   cmd->callback([args] { set_exit_code(run_calibrate(*args)); });
 }
 

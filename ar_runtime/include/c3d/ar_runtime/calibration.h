@@ -1,13 +1,16 @@
 #pragma once
-// Camera calibration from chessboard images with OpenCV (findChessboardCorners,
-// cornerSubPix, calibrateCamera): the camera model and its RMS reprojection
-// error, for `c3d-ar calibrate`.
+// Camera calibration with OpenCV's calibrateCamera, for `c3d-ar calibrate`:
+// from chessboard images (findChessboardCorners, cornerSubPix), or from the
+// tags of a rig's world board (AprilTag corners by id), the camera model and
+// its RMS reprojection error. The tag board needs no chessboard printed and
+// counts in views that show only part of it: every tag is known by its id.
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/rig.h"
 
 namespace c3d::ar {
 
@@ -17,6 +20,15 @@ struct ChessboardSpec {
   /// Keep k3 at 0 (OpenCV's CALIB_FIX_K3): with a webcam's mild distortion
   /// a free k3 fits the board's views and extrapolates badly to the corners.
   bool fix_k3 = true;
+};
+
+/// A flat board of AprilTags as the target: a rig's world board.
+struct TagBoardSpec {
+  std::vector<RigTag> tags;   // in one plane
+  std::string family = "tag36h11";
+  /// A view counts when it shows at least this many of the board's tags.
+  int min_tags = 4;
+  bool fix_k3 = true;  // as for the chessboard
 };
 
 struct CalibrationResult {
@@ -31,6 +43,12 @@ struct CalibrationResult {
 /// the board.
 CalibrationResult calibrate_chessboard(const std::vector<cv::Mat>& images, const std::vector<std::string>& names,
                                        const ChessboardSpec& spec);
+
+/// Calibrates from images of a tag board. Throws ArError for images of
+/// different sizes, a board whose tags are not in one plane or repeat an id,
+/// or when fewer than 3 images show min_tags of its tags.
+CalibrationResult calibrate_tag_board(const std::vector<cv::Mat>& images, const std::vector<std::string>& names,
+                                      const TagBoardSpec& spec);
 
 /// A chessboard image (8-bit gray) with `spec`'s inner corners, `pixels` per
 /// square and a white margin of one square: the texture the tests and the
