@@ -112,13 +112,22 @@ TEST(ArRigPose, PenTipAndPipInTheWorldFrame) {
   }
 }
 
-TEST(ArRigPose, ATagThatFitsNoPoseWithTheOthersIsDroppedOrThePoseRejected) {
+/// The board from above, and a rig that claims its tag 1 overlaps tag 0: no
+/// pose fits all corners.
+struct MisfitBoard {
   Views v;
-  const auto world_from_camera = camera_looking_at({0, -0.3, 0.35}, {0, 0, 0});
-  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
-  // A rig that claims tag 1 overlaps tag 0: no pose fits all corners.
-  std::vector<RigTag> wrong = v.rig.world;
-  wrong[1].center = wrong[0].center + Vec3(0.03, 0, 0);
+  Eigen::Isometry3d world_from_camera = camera_looking_at({0, -0.3, 0.35}, {0, 0, 0});
+  std::vector<TagDetection> ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+  std::vector<RigTag> wrong = [this] {
+    std::vector<RigTag> w = v.rig.world;
+    w[1].center = w[0].center + Vec3(0.03, 0, 0);
+    return w;
+  }();
+};
+
+TEST(ArRigPose, ATagThatFitsNoPoseWithTheOthersIsDroppedOrThePoseRejected) {
+  MisfitBoard m;
+  auto& [v, world_from_camera, ds, wrong] = m;
   // The misfit tag is dropped and the other three give the pose...
   const auto p = estimate_rig_pose(wrong, ds, v.cam);
   ASSERT_TRUE(p.has_value());
@@ -224,11 +233,17 @@ Eigen::Isometry3d nudged(const Eigen::Isometry3d& T, const Vec3& move, double de
   return out;
 }
 
-TEST(ArRigPose, APriorThatFitsGivesTheSamePoseWithoutCandidates) {
+/// The whole board seen from half a metre, and its pose from scratch.
+struct BoardView {
   Views v;
-  const auto ds = v.detector.detect(
-      test::paint_rig(v.scene, v.cam, camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0}), {}));
-  const auto fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
+  std::vector<TagDetection> ds =
+      v.detector.detect(test::paint_rig(v.scene, v.cam, camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0}), {}));
+  std::optional<RigPose> fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
+};
+
+TEST(ArRigPose, APriorThatFitsGivesTheSamePoseWithoutCandidates) {
+  BoardView b;
+  auto& [v, ds, fresh] = b;
   ASSERT_TRUE(fresh.has_value());
   EXPECT_FALSE(fresh->from_prior);
   // A frame's motion at 30 Hz: 8 mm and 2 degrees.
@@ -250,10 +265,8 @@ TEST(ArRigPose, APriorThatFitsGivesTheSamePoseWithoutCandidates) {
 }
 
 TEST(ArRigPose, APriorThatDoesNotFitFallsBackToTheCandidates) {
-  Views v;
-  const auto ds = v.detector.detect(
-      test::paint_rig(v.scene, v.cam, camera_looking_at({0.1, -0.35, 0.35}, {0, 0, 0}), {}));
-  const auto fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
+  BoardView b;
+  auto& [v, ds, fresh] = b;
   ASSERT_TRUE(fresh.has_value());
   // The board flipped over behind the camera's back, and one with NaNs.
   Eigen::Isometry3d broken = fresh->camera_from_rig;
@@ -268,13 +281,10 @@ TEST(ArRigPose, APriorThatDoesNotFitFallsBackToTheCandidates) {
 }
 
 TEST(ArRigPose, APriorDoesNotSkipTheOutlierRefitNorASingleTagsCandidates) {
-  Views v;
-  const auto world_from_camera = camera_looking_at({0, -0.3, 0.35}, {0, 0, 0});
-  const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
-  // The overlapping rig of the outlier test above, with the true pose as the
-  // prior: tag 1 does not fit it, so the candidates and the refit run.
-  std::vector<RigTag> wrong = v.rig.world;
-  wrong[1].center = wrong[0].center + Vec3(0.03, 0, 0);
+  // The overlapping rig with the true pose as the prior: tag 1 does not fit
+  // it, so the candidates and the refit run.
+  MisfitBoard m;
+  auto& [v, world_from_camera, ds, wrong] = m;
   const auto p = estimate_rig_pose(wrong, ds, v.cam, {}, world_from_camera.inverse());
   ASSERT_TRUE(p.has_value());
   EXPECT_FALSE(p->from_prior);
