@@ -42,8 +42,9 @@ Clock steady_clock_seconds();
 /// default. Throws ArError if it does not open.
 std::unique_ptr<FrameSource> open_camera(int index, int width = 0, int height = 0, Clock clock = {});
 /// A live camera by address: an IP camera or a phone's camera app
-/// ("http://10.0.0.5:8080/video", "rtsp://..."), or a GStreamer pipeline
-/// ending in appsink; anything cv::VideoCapture opens by name. Live like a
+/// ("http://10.0.0.5:8080/video", "rtsp://...": FFmpeg's), or anything else
+/// cv::VideoCapture opens by name (a GStreamer pipeline ending in appsink,
+/// where GStreamer's plugins are installed). Live like a
 /// device: frame times from `clock`, not from the stream. Throws ArError if
 /// it does not open.
 std::unique_ptr<FrameSource> open_camera_stream(const std::string& url, int width = 0, int height = 0,
