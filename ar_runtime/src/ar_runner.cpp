@@ -164,7 +164,7 @@ RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& c
       cv::imshow(window.name, composed);
       const int key = cv::waitKeyEx(1);
       if (is_quit_key(key)) break;
-      if (key == ' ') window.buttons.key = window.space.press();
+      if (desktop_key_name(key) == "space") window.buttons.key = window.space.press();  // GTK adds modifier bits
     }
   }
   journal.close();

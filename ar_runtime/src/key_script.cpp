@@ -71,7 +71,6 @@ class ScriptKeySource final : public KeySource {
     return p;
   }
 
-
  private:
   std::vector<interaction::KeyEvent> keys_;
   std::size_t next_ = 0;

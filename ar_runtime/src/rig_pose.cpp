@@ -113,11 +113,34 @@ bool refine(const Correspondences& c, const CameraModel& camera, Eigen::Isometry
   return refine_pose_weighted(wc, camera, T);
 }
 
+/// Whether the visible tags leave a planar target's two-fold flip no room:
+/// tags in more than one plane, or three or more whose centres are not on
+/// a line. One tag, or a strip of them (the PIP's two), is as ambiguous
+/// across the strip as one tag: two poses may both fit, and a prior would
+/// keep whichever won first where the candidates choose by error every frame.
+bool pins_the_flip(const Correspondences& c) {
+  if (c.tags.size() < 2) return false;
+  const Vec3 n0 = c.tags[0]->owner_from_tag().linear().col(2);
+  for (const RigTag* t : c.tags)
+    if (n0.cross(Vec3(t->owner_from_tag().linear().col(2))).norm() > 1e-6) return true;  // not one plane
+  if (c.tags.size() < 3) return false;
+  const Vec3 a = c.tags[1]->center - c.tags[0]->center;
+  for (std::size_t i = 2; i < c.tags.size(); ++i) {
+    const Vec3 b = c.tags[i]->center - c.tags[0]->center;
+    if (a.cross(b).norm() > 1e-6 * a.norm() * b.norm()) return true;
+  }
+  return false;
+}
+
 /// The prior refined, if every tag then fits: the frame-to-frame path.
 std::optional<Eigen::Isometry3d> refined_prior(const Correspondences& c, const CameraModel& camera,
                                                const RigPoseOptions& options, Eigen::Isometry3d T) {
-  if (!options.use_prior || !options.refine || c.ids.size() < 2 || !(T.translation().z() > 0) || !T.matrix().allFinite())
+  if (!options.use_prior || !options.refine || !T.matrix().allFinite() || !(T.translation().z() > 0) ||
+      !pins_the_flip(c))
     return std::nullopt;
+  // Frame after frame the prior is the last refinement's product: keep its
+  // rotation a rotation (the candidates' Rodrigues conversion did that).
+  T.linear() = Eigen::Quaterniond(T.linear()).normalized().toRotationMatrix();
   refine(c, camera, T);
   const auto per_tag = tag_rms(c, camera, T);
   for (double e : per_tag)

@@ -289,12 +289,41 @@ TEST(ArRigPose, APriorDoesNotSkipTheOutlierRefitNorASingleTagsCandidates) {
   ASSERT_TRUE(p.has_value());
   EXPECT_FALSE(p->from_prior);
   EXPECT_EQ(p->tags, (std::vector<int>{0, 2, 3}));
+  // A strip of two tags in one plane (like the PIP's) is as ambiguous across
+  // the strip as one tag: the prior is not used either.
+  const std::vector<RigTag> strip{v.rig.world[0], v.rig.world[1]};
+  const auto two = estimate_rig_pose(strip, ds, v.cam, {}, world_from_camera.inverse());
+  ASSERT_TRUE(two.has_value());
+  EXPECT_FALSE(two->from_prior);
+  EXPECT_TRUE(two->camera_from_rig.matrix() == estimate_rig_pose(strip, ds, v.cam)->camera_from_rig.matrix());
   // One tag: both of its IPPE solutions may fit, so the prior is not used.
   const std::vector<RigTag> one{v.rig.world[0]};
   const auto single = estimate_rig_pose(one, ds, v.cam, {}, world_from_camera.inverse());
   ASSERT_TRUE(single.has_value());
   EXPECT_FALSE(single->from_prior);
   EXPECT_TRUE(single->camera_from_rig.matrix() == estimate_rig_pose(one, ds, v.cam)->camera_from_rig.matrix());
+}
+
+TEST(ArRigPose, TwoTagsInDifferentPlanesUseThePrior) {
+  // Two tags at an angle (the faces of a pen's cube) pin the flip.
+  Rig rig = test::example_rig();
+  rig.world = {rig.world[0], rig.world[1]};
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(40 * M_PI / 180, Vec3::UnitY()).toRotationMatrix();
+  rig.world[1].x = tilt * rig.world[1].x;
+  rig.world[1].y = tilt * rig.world[1].y;
+  const TagScene scene(rig);
+  const CameraModel cam = test::test_camera();
+  TagDetector detector;
+  const auto world_from_camera = camera_looking_at({0.05, -0.35, 0.35}, {0, 0, 0});
+  const auto ds = detector.detect(test::paint_rig(scene, cam, world_from_camera, {}));
+  const auto fresh = estimate_rig_pose(rig.world, ds, cam);
+  ASSERT_TRUE(fresh.has_value());
+  ASSERT_EQ(fresh->tags.size(), 2u);
+  const auto p = estimate_rig_pose(rig.world, ds, cam, {}, nudged(fresh->camera_from_rig, {0.004, 0, -0.003}, 1.5, {0, 1, 1}));
+  ASSERT_TRUE(p.has_value());
+  EXPECT_TRUE(p->from_prior);
+  EXPECT_LT((p->camera_from_rig.translation() - fresh->camera_from_rig.translation()).norm(), 1e-6);
+  EXPECT_LT((p->camera_from_rig.inverse().translation() - world_from_camera.translation()).norm(), 0.003);
 }
 
 TEST(ArRigPose, TrackingFromPriorsGivesTheFreshPoseEveryFrame) {
@@ -309,8 +338,19 @@ TEST(ArRigPose, TrackingFromPriorsGivesTheFreshPoseEveryFrame) {
   for (int i = 0; i < 12; ++i) {
     const double t = i / 30.0;
     const auto world_from_camera = camera_looking_at({-0.05 + 0.3 * t, -0.38, 0.33}, {0.0, -0.03 + 0.05 * t, 0});
-    const auto ds = v.detector.detect(test::paint_rig(v.scene, v.cam, world_from_camera, {}));
+    const auto ds = v.detector.detect(
+        test::paint_rig(v.scene, v.cam, world_from_camera, {{"pip0", pose({0.1 - 0.1 * t, -0.14, 0.03}, -15)}}));
     const auto f = tracker.process_detections(ds, i, t);
+    // The PIP (two tags in a strip) takes the candidates every frame: its pose is the fresh one exactly.
+    const RigDevice& pip = *std::find_if(v.rig.devices.begin(), v.rig.devices.end(),
+                                         [](const RigDevice& d) { return d.name == "pip0"; });
+    const auto fresh_pip = estimate_rig_pose(pip.tags, ds, v.cam);
+    ASSERT_TRUE(fresh_pip.has_value()) << "frame " << i;
+    for (const auto& d : f.devices)
+      if (d.device == "pip0")
+        EXPECT_TRUE(d.raw_world_from_device.matrix() ==
+                    (*f.raw_world_from_camera * fresh_pip->camera_from_rig).matrix())
+            << i;
     const auto fresh = estimate_rig_pose(v.rig.world, ds, v.cam);
     ASSERT_TRUE(f.raw_world_from_camera && fresh) << "frame " << i;
     const Eigen::Isometry3d fresh_world_from_camera = fresh->camera_from_rig.inverse();

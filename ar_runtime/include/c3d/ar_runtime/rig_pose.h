@@ -10,11 +10,12 @@
 // fit (outlier_tag_rms_px) is dropped and the rest fitted again.
 //
 // A tracker knows the rig's pose in the previous frame: refined from there, a
-// rig of two or more tags usually fits at once, and the IPPE candidates (most
-// of the pose's cost, through OpenCV) are computed only when it does not
-// (some tag off by more than outlier_tag_rms_px). A single tag keeps its
-// candidates every frame: its two IPPE solutions may both fit, and the prior
-// would then keep whichever won first.
+// rig usually fits at once, and the IPPE candidates (most of the pose's cost,
+// through OpenCV) are computed only when it does not (some tag off by more
+// than outlier_tag_rms_px). Only where the visible tags pin a flat target's
+// two-fold flip: tags in more than one plane, or three or more not on a line.
+// One tag, or a strip of them, keeps its candidates every frame: two poses may
+// both fit, and the prior would keep whichever won first.
 #include <optional>
 #include <vector>
 
