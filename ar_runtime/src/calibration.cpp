@@ -21,8 +21,16 @@ void calibrate_views(const std::vector<std::vector<cv::Point3f>>& object,
                      CalibrationResult& result) {
   cv::Mat K, dist;
   std::vector<cv::Mat> rvecs, tvecs;
-  const double rms = cv::calibrateCamera(object, image_points, size, K, dist, rvecs, tvecs, fix_k3 ? cv::CALIB_FIX_K3 : 0,
-                                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-12));
+  double rms = 0;
+  try {
+    rms = cv::calibrateCamera(object, image_points, size, K, dist, rvecs, tvecs, fix_k3 ? cv::CALIB_FIX_K3 : 0,
+                              cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-12));
+  } catch (const cv::Exception& e) {
+    // Views too few or too alike to determine a camera (OpenCV's own check).
+    throw ArError("calibrate: OpenCV cannot calibrate from these " + std::to_string(object.size()) +
+                  " views (" + e.err + "); take more, from other angles");
+  }
+  if (!std::isfinite(rms)) throw ArError("calibrate: the calibration did not converge; take more views, from other angles");
   CameraModel& c = result.camera;
   c.width = size.width;
   c.height = size.height;

@@ -22,6 +22,9 @@ nlohmann::ordered_json filter_json(const OneEuroParams& p) {
   return {{"min_cutoff", p.min_cutoff}, {"beta", p.beta}, {"d_cutoff", p.d_cutoff}};
 }
 
+/// Far beyond any sensible setting, and well inside a double's and a float's range.
+constexpr double kLarge = 1e9;
+
 /// Reads the keys of one JSON object into settings, each with its check.
 class Fields {
  public:
@@ -37,13 +40,17 @@ class Fields {
       out = v->get<bool>();
     }
   }
+  /// A number in [low, high] (low excluded unless low_inclusive): the bounds
+  /// also keep a value from a student's file inside its type (1e300 cast to
+  /// an int is undefined).
   template <class T>
-  void number(const char* key, T& out, double low, bool low_inclusive) const {
+  void number(const char* key, T& out, double low, bool low_inclusive, double high) const {
     if (const auto* v = child(key)) {
       if (!v->is_number()) throw ArError(where(key) + ": must be a number");
       const double x = v->get<double>();
       const bool ok = std::isfinite(x) && (low_inclusive ? x >= low : x > low);
       if (!ok) throw ArError(where(key) + ": must be " + (low_inclusive ? "at least " : "more than ") + shortest(low));
+      if (x > high) throw ArError(where(key) + ": must be at most " + shortest(high));
       if constexpr (std::is_integral_v<T>) {
         if (x != std::floor(x)) throw ArError(where(key) + ": must be an integer");
       }
@@ -56,7 +63,7 @@ class Fields {
       out = std::numeric_limits<double>::infinity();
       return;
     }
-    number(key, out, 0, false);
+    number(key, out, 0, false, kLarge);
   }
   void text(const char* key, std::string& out) const {
     if (const auto* v = child(key)) {
@@ -73,9 +80,9 @@ class Fields {
 void read_filter(const Fields& f, const char* key, OneEuroParams& p) {
   if (const auto* v = f.child(key)) {
     const Fields g(*v, f.where(key));
-    g.number("min_cutoff", p.min_cutoff, 0, false);
-    g.number("beta", p.beta, 0, true);
-    g.number("d_cutoff", p.d_cutoff, 0, false);
+    g.number("min_cutoff", p.min_cutoff, 0, false, kLarge);
+    g.number("beta", p.beta, 0, true, kLarge);
+    g.number("d_cutoff", p.d_cutoff, 0, false, kLarge);
   }
 }
 
@@ -110,24 +117,24 @@ TrackerOptions tracker_settings_from_json(const nlohmann::ordered_json& j, const
   f.flag("filter", o.filter);
   read_filter(f, "position_filter", o.position_filter);
   read_filter(f, "rotation_filter", o.rotation_filter);
-  f.number("lost_after_frames", o.lost_after_frames, 1, true);
+  f.number("lost_after_frames", o.lost_after_frames, 1, true, 1e6);
   if (const auto* v = f.child("pose")) {
     const Fields p(*v, f.where("pose"));
     p.limit("max_rms_px", o.pose.max_rms_px);
     p.flag("refine", o.pose.refine);
-    p.number("border_margin_px", o.pose.border_margin_px, -1e9, true);
+    p.number("border_margin_px", o.pose.border_margin_px, -kLarge, true, kLarge);
     p.limit("outlier_tag_rms_px", o.pose.outlier_tag_rms_px);
-    p.number("candidate_tags", o.pose.candidate_tags, 1, true);
+    p.number("candidate_tags", o.pose.candidate_tags, 1, true, 1000);
     p.flag("use_prior", o.pose.use_prior);
   }
   if (const auto* v = f.child("detector")) {
     const Fields d(*v, f.where("detector"));
     d.text("family", o.detector.family);
-    d.number("quad_decimate", o.detector.quad_decimate, 1, true);
-    d.number("quad_sigma", o.detector.quad_sigma, 0, true);
+    d.number("quad_decimate", o.detector.quad_decimate, 1, true, 64);
+    d.number("quad_sigma", o.detector.quad_sigma, 0, true, 100);
     d.flag("refine_edges", o.detector.refine_edges);
-    d.number("decode_sharpening", o.detector.decode_sharpening, 0, true);
-    d.number("max_hamming", o.detector.max_hamming, 0, true);
+    d.number("decode_sharpening", o.detector.decode_sharpening, 0, true, 100);
+    d.number("max_hamming", o.detector.max_hamming, 0, true, 2);  // the family is added with 2 bits
   }
   return o;
 }

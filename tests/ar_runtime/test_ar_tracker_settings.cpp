@@ -83,6 +83,12 @@ TEST(ArTrackerSettings, AWrongValueIsAnErrorNamingItsKey) {
       {R"({"pose": 3})", "h.pose: must be an object"},
       {R"({"detector": {"quad_decimate": 0.5}})", "h.detector.quad_decimate: must be at least 1"},
       {R"({"detector": {"family": 36}})", "h.detector.family: must be a string"},
+      // Values from a student's file beyond their types: refused, never cast.
+      {R"({"lost_after_frames": 1e300})", "h.lost_after_frames: must be at most 1e+06"},
+      {R"({"detector": {"quad_decimate": 1e300}})", "h.detector.quad_decimate: must be at most 64"},
+      {R"({"detector": {"max_hamming": 3}})", "h.detector.max_hamming: must be at most 2"},
+      {R"({"pose": {"candidate_tags": 4294967297}})", "h.pose.candidate_tags: must be at most 1000"},
+      {R"({"position_filter": {"beta": 1e40}})", "h.position_filter.beta: must be at most 1e+09"},
   };
   for (const auto& [text, message] : cases) {
     try {

@@ -21,9 +21,10 @@ namespace c3d::ar {
 nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& options);
 
 /// The settings of a header's "tracker"; a key left out keeps its default
-/// (journals may come from older runtimes). Throws ArError naming `where` and
-/// the key for a wrong type or a value the tracker refuses (a cutoff that is
-/// not positive, lost_after_frames < 1, ...).
+/// (journals may come from older runtimes), and a key this runtime does not
+/// know is ignored (they may come from newer ones). Throws ArError naming
+/// `where` and the key for a wrong type or a value out of its range (a cutoff
+/// that is not positive, lost_after_frames < 1 or > 1e6, max_hamming > 2, ...).
 TrackerOptions tracker_settings_from_json(const nlohmann::ordered_json& j, const std::string& where);
 
 }  // namespace c3d::ar
