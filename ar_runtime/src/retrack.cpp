@@ -82,10 +82,20 @@ OldSession read_old_session(const journal::JournalReader& reader, const std::str
 TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header, const RetrackOptions& options,
                                        const std::string& old_path) {
   TrackerOptions t;
-  if (options.tracker)
+  const bool recorded = old_header.fields.contains("tracker");
+  if (options.tracker) {
     t = *options.tracker;
-  else if (old_header.fields.contains("tracker"))
-    t = tracker_settings_from_json(old_header.fields["tracker"], old_path + " header: tracker");
+  } else if (recorded) {
+    const TrackerOptions was = tracker_settings_from_json(old_header.fields["tracker"], old_path + " header: tracker");
+    if (options.current_settings) {
+      // Today's algorithm on the same setup: the camera mode and the filter
+      // switch describe the classroom, not the tracker.
+      t.static_camera = was.static_camera;
+      t.filter = was.filter;
+    } else {
+      t = was;
+    }
+  }
   if (options.static_camera) t.static_camera = *options.static_camera;
   if (options.filter) t.filter = *options.filter;
   return t;
@@ -122,6 +132,13 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
                                  ? old_fields["source"].get<std::string>()
                                  : old_path;
   journal::SessionHeader header = ar_session_header(rig, old.camera, source, &tracker_options);
+  // Nothing is detected again: the detector that found these tags is the old
+  // run's (unknown for a journal that did not record it).
+  const auto& old_tracker = old.header.fields.contains("tracker") ? old.header.fields["tracker"] : nlohmann::ordered_json();
+  if (old_tracker.is_object() && old_tracker.contains("detector"))
+    header.fields["tracker"]["detector"] = old_tracker["detector"];
+  else
+    header.fields["tracker"].erase("detector");
   for (const char* carried : {"student", "exercise", "given"})
     if (old.header.fields.contains(carried)) header.fields[carried] = old.header.fields[carried];
   nlohmann::ordered_json from;

@@ -3,7 +3,7 @@
 //   c3d-ar run (--camera N | --camera-url URL | --video FILE | --images DIR | --desktop) --calib camera.yml --rig rig.json
 //              [--record SESSION.sqlite] [--show | --out DIR | --video-out FILE] ...
 //   c3d-ar synth-video SESSION --rig rig.json --calib camera.yml -o DIR|FILE [--fps 30] [--eye x,y,z --target x,y,z]
-//   c3d-ar retrack OLD.sqlite -o NEW.sqlite [--rig FILE] [--calib FILE] [--static-camera|--moving-camera] [--filter|--no-filter]
+//   c3d-ar retrack OLD.sqlite -o NEW.sqlite [--rig FILE] [--calib FILE] [--current-tracker] [--static-camera|--moving-camera] [--filter|--no-filter]
 //   c3d-ar print-rig RIG.json -o SHEET.svg [--page a4|letter]
 // Exit codes: 0 fine, 1 an error (a message naming the file), 2 a usage error.
 #include <CLI/CLI.hpp>

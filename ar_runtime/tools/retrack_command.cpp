@@ -10,7 +10,7 @@ namespace {
 
 struct RetrackArgs {
   std::string old_journal, out, rig, calib;
-  bool static_camera = false, moving_camera = false, filter = false, no_filter = false;
+  bool static_camera = false, moving_camera = false, filter = false, no_filter = false, current_tracker = false;
 };
 
 int retrack(const RetrackArgs& a) {
@@ -19,6 +19,7 @@ int retrack(const RetrackArgs& a) {
     if (!a.rig.empty()) o.rig = read_rig_file(a.rig);
     if (!a.calib.empty()) o.camera = read_camera_file(a.calib);
     // Unless told otherwise, the session is re-tracked as its header says it was tracked.
+    o.current_settings = a.current_tracker;
     if (a.static_camera || a.moving_camera) o.static_camera = a.static_camera;
     if (a.filter || a.no_filter) o.filter = a.filter;
     Construction construction;
@@ -44,6 +45,8 @@ void add_retrack_command(CLI::App& app) {
   cmd->add_flag("--moving-camera", a->moving_camera, "The camera moved (on the head)")->excludes(fixed);
   auto* unfiltered = cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing; default: as the old header says");
   cmd->add_flag("--filter", a->filter, "One Euro smoothing")->excludes(unfiltered);
+  cmd->add_flag("--current-tracker", a->current_tracker,
+                "This runtime's tracker settings instead of the old header's (its camera mode and filter switch kept)");
   cmd->callback([a] { set_exit_code(retrack(*a)); });
 }
 

@@ -19,6 +19,7 @@
 #include "c3d/ar_runtime/ar_records.h"
 #include "c3d/ar_runtime/ar_session.h"
 #include "c3d/ar_runtime/retrack.h"
+#include "c3d/ar_runtime/tracker_settings.h"
 #include "c3d/ar_runtime/window_button_recovery.h"
 #include "c3d/core/interaction/interaction_layer.h"
 #include "c3d/core/journal/journal_open.h"
@@ -266,6 +267,37 @@ TEST(ArRetrack, ATableCameraSessionIsReTrackedAsOneWithoutBeingToldAgain) {
   EXPECT_FALSE(fs::exists(dir / "x.sqlite"));
 }
 
+TEST(ArRetrack, CurrentTrackerSettingsKeepOnlyTheRecordedSetup) {
+  // The header's tracker: a table camera without filters, and an old
+  // runtime's loss threshold and pose limit.
+  journal::SessionHeader old = ar_session_header(test::example_rig(), test::test_camera(), "test");
+  TrackerOptions was;
+  was.static_camera = true;
+  was.filter = false;
+  was.lost_after_frames = 9;
+  was.pose.max_rms_px = 4;
+  old.fields["tracker"] = tracker_settings_to_json(was);
+  RetrackOptions as_recorded;
+  const TrackerOptions a = retrack_tracker_options(old, as_recorded, "old.sqlite");
+  EXPECT_EQ(a.lost_after_frames, 9);
+  EXPECT_EQ(a.pose.max_rms_px, 4);
+  EXPECT_TRUE(a.static_camera);
+  RetrackOptions current;
+  current.current_settings = true;
+  const TrackerOptions b = retrack_tracker_options(old, current, "old.sqlite");
+  const TrackerOptions defaults;
+  EXPECT_EQ(b.lost_after_frames, defaults.lost_after_frames);
+  EXPECT_EQ(b.pose.max_rms_px, defaults.pose.max_rms_px);
+  EXPECT_TRUE(b.static_camera);  // the setup stays
+  EXPECT_FALSE(b.filter);
+  current.filter = true;  // and a flag still wins
+  EXPECT_TRUE(retrack_tracker_options(old, current, "old.sqlite").filter);
+  // A header without settings: the defaults.
+  const journal::SessionHeader older = ar_session_header(test::example_rig(), test::test_camera(), "test");
+  EXPECT_EQ(tracker_settings_to_json(retrack_tracker_options(older, as_recorded, "older.sqlite")).dump(),
+            tracker_settings_to_json(defaults).dump());
+}
+
 /// A journal with an AR header and these records, written in-process.
 void write_journal(const std::string& path, const journal::SessionHeader& header,
                    const std::vector<journal::Record>& records) {
@@ -352,6 +384,22 @@ TEST(ArRetrack, WindowButtonRecoveryHoldsTheLastKnownStateWhereThePenSamplesDoNo
   w.add(frame_of({0, 10, 11}));
   w.add(pen(1));
   EXPECT_EQ(w.finish(), (std::vector<bool>{true, true, true, true, false, false}));
+}
+
+TEST(ArRetrack, TheNewHeadersDetectorIsTheOldOnesOrAbsent) {
+  // A re-track detects nothing: its header names the detector that found the
+  // tags, or none for a journal that did not record it.
+  ASSERT_TRUE(fs::exists(kTool)) << "build the c3d-ar target";
+  TempDir dir;
+  const std::string old = recorded_session(dir);
+  ASSERT_EQ(run(kTool + " retrack " + old + " -o " + (dir / "b.sqlite")).code, 0);
+  EXPECT_EQ(exported(dir / "b.sqlite").header["tracker"]["detector"], exported(old).header["tracker"]["detector"]);
+  write_journal(dir / "bare.sqlite", ar_session_header(test::example_rig(), test::test_camera(), "test"),
+                {frame_of({0})});
+  ASSERT_EQ(run(kTool + " retrack " + (dir / "bare.sqlite") + " -o " + (dir / "c.sqlite")).code, 0);
+  const auto c = exported(dir / "c.sqlite").header["tracker"];
+  EXPECT_FALSE(c.contains("detector")) << c.dump();
+  EXPECT_EQ(c["lost_after_frames"], TrackerOptions{}.lost_after_frames);
 }
 
 TEST(ArRetrack, BadJournalsAndOutputsAreErrorsNamingTheFileAndUsageExits2) {

@@ -24,13 +24,18 @@ struct RetrackOptions {
   /// Instead of the old header's "tracker" settings (tracker_settings.h;
   /// the defaults for a journal whose header has none).
   std::optional<TrackerOptions> tracker;
+  /// Instead of the header's settings, this runtime's defaults (a tracker
+  /// that got better) but for the header's static_camera and filter, which
+  /// describe the classroom's setup.
+  bool current_settings = false;
   /// Set on top of those: a table camera, the One Euro filters on or off.
   std::optional<bool> static_camera, filter;
   ArSessionOptions session;
 };
 
 /// The tracker settings a re-track uses: options.tracker, else the old
-/// header's "tracker", else the defaults; then static_camera and filter.
+/// header's "tracker" (with current_settings: only its static_camera and
+/// filter), else the defaults; then static_camera and filter.
 /// Throws ArError for a malformed "tracker" field.
 TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header, const RetrackOptions& options,
                                        const std::string& old_path);
@@ -38,7 +43,9 @@ TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header,
 /// The header field that says where a journal was re-tracked from:
 /// {"from": OLD (as given), "from_final_hash": the old journal's last
 /// recorded state hash (null without commands), "static_camera", "filter"}.
-/// The new header's "tracker" holds the settings it was re-tracked with.
+/// The new header's "tracker" holds the settings it was re-tracked with, and
+/// the old header's "detector" block (absent if the old header had none):
+/// a re-track detects nothing.
 inline constexpr const char* kRetrackHeaderKey = "retrack";
 
 /// Re-tracks `old_path` into the new journal `new_path` (never overwritten),
