@@ -59,10 +59,19 @@ std::unique_ptr<FrameSource> open_camera(int index, int width, int height, Clock
       std::move(clock));
 }
 
+std::string without_credentials(const std::string& url) {
+  const auto scheme = url.find("://");
+  if (scheme == std::string::npos) return url;
+  const auto host = scheme + 3;
+  const auto at = url.find('@', host);
+  if (at == std::string::npos || at > url.find('/', host)) return url;
+  return url.substr(0, host) + url.substr(at + 1);
+}
+
 std::unique_ptr<FrameSource> open_camera_stream(const std::string& url, int width, int height, Clock clock) {
   if (url.empty()) throw ArError("camera stream: the address is empty");
   return std::make_unique<CameraSource>(
-      "camera stream " + url,
+      "camera stream " + without_credentials(url),
       [&url](cv::VideoCapture& c) {
         // An address (http://, rtsp://) is FFmpeg's to open; anything else (a
         // GStreamer pipeline) goes to whichever backend takes it.

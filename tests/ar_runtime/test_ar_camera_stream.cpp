@@ -143,6 +143,24 @@ TEST(ArCameraStream, AnMjpegStreamIsReadFrameByFrameWithTheClocksTimes) {
   EXPECT_EQ(server.frames_sent(), 12);
 }
 
+TEST(ArCameraStream, AnAddressIsNamedWithoutItsPassword) {
+  // The name goes into the journal's header, which students hand in.
+  EXPECT_EQ(without_credentials("rtsp://admin:secret@10.0.0.7:554/stream1"), "rtsp://10.0.0.7:554/stream1");
+  EXPECT_EQ(without_credentials("http://user@cam.local/video"), "http://cam.local/video");
+  EXPECT_EQ(without_credentials("http://10.0.0.5:8080/video"), "http://10.0.0.5:8080/video");
+  EXPECT_EQ(without_credentials("http://10.0.0.5:8080/v@ideo"), "http://10.0.0.5:8080/v@ideo");  // '@' in the path
+  EXPECT_EQ(without_credentials("rtsp://a:b@host"), "rtsp://host");
+  EXPECT_EQ(without_credentials("videotestsrc ! appsink"), "videotestsrc ! appsink");
+  try {
+    open_camera_stream("http://admin:secret@127.0.0.1:1/video");
+    ADD_FAILURE() << "opened";
+  } catch (const ArError& e) {
+    EXPECT_EQ(std::string(e.what()).find("secret"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("camera stream http://127.0.0.1:1/video does not open"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ArCameraStream, AnAddressThatServesNothingIsAnErrorNamingIt) {
   // A port nobody listens on: the server is gone before the source opens.
   std::string url;

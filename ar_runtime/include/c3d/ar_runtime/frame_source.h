@@ -47,8 +47,12 @@ std::unique_ptr<FrameSource> open_camera(int index, int width = 0, int height = 
 /// where GStreamer's plugins are installed). Live like a
 /// device: frame times from `clock`, not from the stream. Throws ArError if
 /// it does not open.
+/// describe() names it without a user name and password ("rtsp://admin:pw@cam/"
+/// is "camera stream rtsp://cam/"): it goes into the journal's header.
 std::unique_ptr<FrameSource> open_camera_stream(const std::string& url, int width = 0, int height = 0,
                                                 Clock clock = {});
+/// `url` without the user name and password of its authority, if any.
+std::string without_credentials(const std::string& url);
 /// A video file; frame times from the file (CAP_PROP_POS_MSEC), or i / fps
 /// where the container gives none. Throws ArError if it does not open.
 std::unique_ptr<FrameSource> open_video_file(const std::string& path);
