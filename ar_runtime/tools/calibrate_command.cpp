@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -53,9 +54,11 @@ int run_calibrate(const CalibrateArgs& a) {
     } else {
       ChessboardSpec spec;
       spec.square = a.square;
-      const auto x = a.board.find('x');
-      if (x == std::string::npos) throw ArError("--board must be COLSxROWS of inner corners, e.g. 9x6");
-      spec.inner_corners = cv::Size(std::stoi(a.board.substr(0, x)), std::stoi(a.board.substr(x + 1)));
+      int cols = 0, rows = 0;
+      char x = 0, rest = 0;
+      if (std::sscanf(a.board.c_str(), "%d%c%d%c", &cols, &x, &rows, &rest) != 3 || x != 'x')
+        throw ArError("--board " + a.board + ": must be COLSxROWS of inner corners, e.g. 9x6");
+      spec.inner_corners = cv::Size(cols, rows);
       r = calibrate_chessboard(images, files, spec);
     }
     write_camera_file(a.output, r.camera);

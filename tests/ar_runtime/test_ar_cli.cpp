@@ -92,6 +92,12 @@ TEST(ArCli, CalibrateWritesACameraFileFromImageFiles) {
   const CameraModel c = read_camera_file(dir / "cam.yml");
   EXPECT_NEAR(c.fx, 560, 5);
   EXPECT_NEAR(c.cy, 240, 3);
+  // A board size that is not COLSxROWS is an error saying so (it was a bare "stoi").
+  for (const char* bad : {"nine", "9x", "9x6x", "9*6"}) {
+    const ToolRun b = run(kTool + " calibrate" + files + " --board " + bad + " -o " + (dir / "x.yml"));
+    EXPECT_EQ(b.code, 1) << bad;
+    EXPECT_NE(b.out.find(std::string("--board ") + bad + ": must be COLSxROWS"), std::string::npos) << b.out;
+  }
 }
 
 TEST(ArCli, RunOnAnImageFolderJournalsDeterministically) {
