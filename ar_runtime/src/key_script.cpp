@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/desktop_keys.h"
 #include "c3d/ar_runtime/key_source.h"
+#include "number_text.h"
 
 namespace c3d::ar {
 namespace {
@@ -18,12 +18,6 @@ std::string known_keys() {
   std::string out;
   for (const auto& k : desktop_key_names()) out += (out.empty() ? "" : ", ") + k;
   return out;
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
 }
 
 interaction::KeyEvent parse_line(const std::string& text, const std::string& where, double previous_t) {
@@ -41,12 +35,12 @@ interaction::KeyEvent parse_line(const std::string& text, const std::string& whe
   if (!j.contains("t")) throw ArError(where + ": \"t\" (the key's time in seconds) is missing");
   if (!j["t"].is_number()) throw ArError(where + ": \"t\" is not a number (seconds)");
   k.t = j["t"].get<double>();
-  if (!std::isfinite(k.t) || k.t < 0) throw ArError(where + ": t " + fmt(k.t) + " is not a time >= 0");
+  if (!std::isfinite(k.t) || k.t < 0) throw ArError(where + ": t " + number_text(k.t) + " is not a time >= 0");
   if (k.t > kMaxKeyTime)
-    throw ArError(where + ": t " + fmt(k.t) + " is more than a day (" + fmt(kMaxKeyTime) +
+    throw ArError(where + ": t " + number_text(k.t) + " is more than a day (" + number_text(kMaxKeyTime) +
                   " s; t is in seconds from the session's start)");
   if (k.t < previous_t)
-    throw ArError(where + ": t " + fmt(k.t) + " is before the previous key's " + fmt(previous_t) +
+    throw ArError(where + ": t " + number_text(k.t) + " is before the previous key's " + number_text(previous_t) +
                   " (keys are in time order)");
   if (!j.contains("key")) throw ArError(where + ": \"key\" (a key name) is missing");
   if (!j["key"].is_string()) throw ArError(where + ": \"key\" is not a string (a key name)");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -15,9 +16,10 @@ namespace c3d::ar {
 
 namespace {
 
+/// The visible tags' corners with their weights (built once per frame: every
+/// refinement and error check reads them), and which tags they are.
 struct Correspondences {
-  std::vector<cv::Point3d> object;  // rig frame
-  std::vector<cv::Point2d> image;
+  WeightedCorners corners;  // object points in the rig frame, four per tag
   std::vector<int> ids;
   std::vector<const RigTag*> tags;
   std::vector<const TagDetection*> detections;
@@ -45,9 +47,11 @@ Correspondences match(const std::vector<RigTag>& tags, const std::vector<TagDete
       if (d.id != t.id) continue;
       if (!inside(d, camera, margin)) continue;
       const auto corners = t.corners();
+      const auto information = corner_information(d.corners);
       for (int k = 0; k < 4; ++k) {
-        c.object.emplace_back(corners[k].x(), corners[k].y(), corners[k].z());
-        c.image.push_back(d.corners[k]);
+        c.corners.object.emplace_back(corners[k].x(), corners[k].y(), corners[k].z());
+        c.corners.image.push_back(d.corners[k]);
+        c.corners.information.push_back(information[k]);
       }
       c.ids.push_back(t.id);
       c.tags.push_back(&t);
@@ -71,47 +75,53 @@ Eigen::Isometry3d to_isometry(const cv::Mat& rvec, const cv::Mat& tvec) {
 /// Squared reprojection error (pixels^2) of each corner at pose T.
 std::vector<double> squared_errors(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
   const CameraProjector projector(camera);
-  std::vector<double> out(c.object.size());
-  for (std::size_t i = 0; i < c.object.size(); ++i) {
-    const Eigen::Vector3d X(c.object[i].x, c.object[i].y, c.object[i].z);
-    out[i] = (projector.project(T * X) - Eigen::Vector2d(c.image[i].x, c.image[i].y)).squaredNorm();
+  const auto& object = c.corners.object;
+  const auto& image = c.corners.image;
+  std::vector<double> out(object.size());
+  for (std::size_t i = 0; i < object.size(); ++i) {
+    const Eigen::Vector3d X(object[i].x, object[i].y, object[i].z);
+    out[i] = (projector.project(T * X) - Eigen::Vector2d(image[i].x, image[i].y)).squaredNorm();
   }
   return out;
 }
 
-double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+/// The RMS reprojection error (pixels) of all corners.
+double rms_of(const std::vector<double>& squared) {
   double sum = 0;
-  for (double e : squared_errors(c, camera, T)) sum += e;
-  return std::sqrt(sum / static_cast<double>(c.object.size()));
+  for (double e : squared) sum += e;
+  return std::sqrt(sum / static_cast<double>(squared.size()));
 }
 
-/// RMS reprojection error (pixels) of each tag's four corners.
-std::vector<double> tag_rms(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+double rms_of(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
+  return rms_of(squared_errors(c, camera, T));
+}
+
+/// A fit's errors from one projection of every corner: RMS of each tag's
+/// four corners, and of all of them.
+struct FitErrors {
+  std::vector<double> per_tag;
+  double rms = 0;
+};
+
+FitErrors fit_errors(const Correspondences& c, const CameraModel& camera, const Eigen::Isometry3d& T) {
   const auto e = squared_errors(c, camera, T);
-  std::vector<double> out(c.ids.size(), 0);
-  for (std::size_t i = 0; i < e.size(); ++i) out[i / 4] += e[i] / 4;
-  for (double& v : out) v = std::sqrt(v);
+  FitErrors out{std::vector<double>(c.ids.size(), 0), rms_of(e)};
+  for (std::size_t i = 0; i < e.size(); ++i) out.per_tag[i / 4] += e[i] / 4;
+  for (double& v : out.per_tag) v = std::sqrt(v);
   return out;
 }
 
 void drop_tag(Correspondences& c, std::size_t k) {
   const auto at = static_cast<std::ptrdiff_t>(4 * k);
-  c.object.erase(c.object.begin() + at, c.object.begin() + at + 4);
-  c.image.erase(c.image.begin() + at, c.image.begin() + at + 4);
+  auto erase4 = [at](auto& v) { v.erase(v.begin() + at, v.begin() + at + 4); };
+  erase4(c.corners.object);
+  erase4(c.corners.image);
+  erase4(c.corners.information);
   c.ids.erase(c.ids.begin() + static_cast<std::ptrdiff_t>(k));
   c.tags.erase(c.tags.begin() + static_cast<std::ptrdiff_t>(k));
   c.detections.erase(c.detections.begin() + static_cast<std::ptrdiff_t>(k));
 }
 
-/// The weighted refinement (weighted_pose_refinement.h) of `T` on all of c's corners.
-bool refine(const Correspondences& c, const CameraModel& camera, Eigen::Isometry3d& T) {
-  WeightedCorners wc;
-  wc.object = c.object;
-  wc.image = c.image;
-  for (const TagDetection* d : c.detections)
-    for (const auto& w : corner_information(d->corners)) wc.information.push_back(w);
-  return refine_pose_weighted(wc, camera, T);
-}
 
 /// Whether the visible tags leave a planar target's two-fold flip no room:
 /// tags in more than one plane, or three or more whose centres are not on
@@ -132,20 +142,20 @@ bool pins_the_flip(const Correspondences& c) {
   return false;
 }
 
-/// The prior refined, if every tag then fits: the frame-to-frame path.
-std::optional<Eigen::Isometry3d> refined_prior(const Correspondences& c, const CameraModel& camera,
-                                               const RigPoseOptions& options, Eigen::Isometry3d T) {
+/// The prior refined, if every tag then fits (and its RMS error): the frame-to-frame path.
+std::optional<std::pair<Eigen::Isometry3d, double>> refined_prior(const Correspondences& c, const CameraModel& camera,
+                                                                  const RigPoseOptions& options, Eigen::Isometry3d T) {
   if (!options.use_prior || !options.refine || !T.matrix().allFinite() || !(T.translation().z() > 0) ||
       !pins_the_flip(c))
     return std::nullopt;
   // Frame after frame the prior is the last refinement's product: keep its
   // rotation a rotation (the candidates' Rodrigues conversion did that).
   T.linear() = Eigen::Quaterniond(T.linear()).normalized().toRotationMatrix();
-  refine(c, camera, T);
-  const auto per_tag = tag_rms(c, camera, T);
-  for (double e : per_tag)
-    if (!(e <= options.outlier_tag_rms_px)) return std::nullopt;
-  return T;
+  refine_pose_weighted(c.corners, camera, T);
+  const FitErrors e = fit_errors(c, camera, T);
+  for (double t : e.per_tag)
+    if (!(t <= options.outlier_tag_rms_px)) return std::nullopt;
+  return std::pair{T, e.rms};
 }
 
 }  // namespace
@@ -153,7 +163,7 @@ std::optional<Eigen::Isometry3d> refined_prior(const Correspondences& c, const C
 double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
                         const CameraModel& camera, const Eigen::Isometry3d& camera_from_rig) {
   const Correspondences c = match(tags, detections, camera, -std::numeric_limits<double>::infinity());
-  if (c.object.empty()) return std::numeric_limits<double>::infinity();
+  if (c.corners.object.empty()) return std::numeric_limits<double>::infinity();
   return rms_of(c, camera, camera_from_rig);
 }
 
@@ -174,7 +184,7 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
     return pose;
   };
   if (prior)
-    if (const auto T = refined_prior(c, camera, options, *prior)) return result(*T, rms_of(c, camera, *T), true);
+    if (const auto fit = refined_prior(c, camera, options, *prior)) return result(fit->first, fit->second, true);
   const cv::Mat K(camera.camera_matrix());
   const cv::Mat dist = camera.distortion_mat();
   Eigen::Isometry3d best = Eigen::Isometry3d::Identity();
@@ -214,18 +224,19 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
   }
   if (!std::isfinite(best_rms)) return std::nullopt;
   if (options.refine) {
-    refine(c, camera, best);
+    refine_pose_weighted(c.corners, camera, best);
     // A tag the detector decoded with a wrong corner (half hidden by the PIP
     // or the pen, which then gives one of its edges) does not fit the others:
     // drop the worst such tag and fit again, while more than one is left.
+    FitErrors e = fit_errors(c, camera, best);
     while (c.ids.size() > 1) {
-      const auto per_tag = tag_rms(c, camera, best);
-      const auto worst = static_cast<std::size_t>(std::max_element(per_tag.begin(), per_tag.end()) - per_tag.begin());
-      if (per_tag[worst] <= options.outlier_tag_rms_px) break;
+      const auto worst = static_cast<std::size_t>(std::max_element(e.per_tag.begin(), e.per_tag.end()) - e.per_tag.begin());
+      if (e.per_tag[worst] <= options.outlier_tag_rms_px) break;
       drop_tag(c, worst);
-      refine(c, camera, best);
+      refine_pose_weighted(c.corners, camera, best);
+      e = fit_errors(c, camera, best);
     }
-    best_rms = rms_of(c, camera, best);
+    best_rms = e.rms;
   }
   return result(best, best_rms, false);
 }

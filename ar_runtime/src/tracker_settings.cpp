@@ -1,20 +1,14 @@
 #include "c3d/ar_runtime/tracker_settings.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <type_traits>
 
 #include "c3d/ar_runtime/ar_error.h"
+#include "number_text.h"
 
 namespace c3d::ar {
 namespace {
-
-std::string shortest(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 
 nlohmann::ordered_json limit_json(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); }
 
@@ -49,8 +43,8 @@ class Fields {
       if (!v->is_number()) throw ArError(where(key) + ": must be a number");
       const double x = v->get<double>();
       const bool ok = std::isfinite(x) && (low_inclusive ? x >= low : x > low);
-      if (!ok) throw ArError(where(key) + ": must be " + (low_inclusive ? "at least " : "more than ") + shortest(low));
-      if (x > high) throw ArError(where(key) + ": must be at most " + shortest(high));
+      if (!ok) throw ArError(where(key) + ": must be " + (low_inclusive ? "at least " : "more than ") + number_text(low));
+      if (x > high) throw ArError(where(key) + ": must be at most " + number_text(high));
       if constexpr (std::is_integral_v<T>) {
         if (x != std::floor(x)) throw ArError(where(key) + ": must be an integer");
       }
