@@ -10,6 +10,7 @@
 #include "c3d/core/journal/journal_copy.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/journal_verify.h"
+#include "c3d/core/journal/key_file.h"
 #include "c3d/core/journal/session_jsonl.h"
 #include "c3d/core/journal/session_summary.h"
 #include "c3d/core/journal/sqlite_journal.h"
@@ -34,12 +35,7 @@ constexpr int kNotVerifiable = 3;
 std::optional<std::string> read_key(const JournalOptions& o) {
   if (!o.key.empty()) return o.key;
   if (o.key_file.empty()) return std::nullopt;
-  std::ifstream f(o.key_file, std::ios::binary);
-  if (!f) throw JournalError(o.key_file + ": cannot read the key file");
-  std::string k((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  while (!k.empty() && (k.back() == '\n' || k.back() == '\r')) k.pop_back();
-  if (k.empty()) throw JournalError(o.key_file + ": the key file is empty");
-  return k;
+  return read_key_file(o.key_file);
 }
 
 /// "PATH: message", or "PATH:LINE: message" for a line of a session file.
