@@ -11,17 +11,42 @@ Recorder::Recorder(std::unique_ptr<JournalWriter> writer, const SessionHeader& h
                    RecorderOptions options)
     : writer_(std::move(writer)), options_(std::move(options)) {
   if (!writer_) throw JournalError("the recorder needs a writer");
+  check_options();
+  writer_->write_header(header);
+  start({});
+}
+
+Recorder::Recorder(std::unique_ptr<JournalWriter> writer, const ResumePoint& from,
+                   const std::vector<CommandRecord>& prior_commands, RecorderOptions options)
+    : writer_(std::move(writer)), options_(std::move(options)) {
+  if (!writer_) throw JournalError("the recorder needs a writer");
+  if (prior_commands.size() != static_cast<std::size_t>(from.commands))
+    throw JournalError("the resumed journal holds " + std::to_string(from.commands) +
+                       " commands but " + std::to_string(prior_commands.size()) + " were given");
+  check_options();
+  next_seq_ = from.commands + 1;
+  last_t_ = from.last_t;
+  start(prior_commands);
+}
+
+void Recorder::check_options() {
   if (options_.queue_capacity < 32) throw JournalError("the recorder's queue must hold 32 records at least");
   if (options_.batch_records < 1) options_.batch_records = 1;
   sample_limit_ = options_.queue_capacity - std::max<std::size_t>(16, options_.queue_capacity / 16);
   batch_records_ = options_.batch_records;
   block_samples_ = options_.samples_when_full == FullPolicy::Block;
-  writer_->write_header(header);
+}
+
+void Recorder::start(const std::vector<CommandRecord>& prior_commands) {
   queue_.reserve(options_.queue_capacity + 1);
   thread_ = std::thread([this] { run(); });
   if (options_.checkpoint_every > 0) {
     cp_maker_ = std::make_unique<CheckpointMaker>(
         options_.checkpoint_every, options_.registry ? *options_.registry : OperationRegistry::builtin());
+    // The shadow follows the journal's earlier commands first; their
+    // checkpoints are in the journal already.
+    for (const auto& c : prior_commands) cp_maker_->after(c);
+    cp_followed_ = cp_queued_ = prior_commands.size();
     cp_thread_ = std::thread([this] { run_checkpoints(); });
   }
 }

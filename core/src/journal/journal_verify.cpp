@@ -1,6 +1,7 @@
 #include "c3d/core/journal/journal_verify.h"
 
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace c3d::journal {
@@ -15,6 +16,13 @@ std::string describe(std::size_t index, const Record& r) {
   else s << "a \"" << std::get<EventRecord>(r).key << "\" record";
   s << " at t = " << time_of(r) << " s)";
   return s.str();
+}
+
+bool is_resume_record(const Record& r, std::size_t index) {
+  const auto* e = std::get_if<EventRecord>(&r);
+  if (!e || e->key != kResumedEventKey || !e->data.is_object()) return false;
+  const auto it = e->data.find("records");
+  return it != e->data.end() && it->is_number_unsigned() && it->get<std::size_t>() == index;
 }
 
 }  // namespace
@@ -46,9 +54,16 @@ VerifyReport verify_journal(const SqliteJournalReader& reader, const VerifyOptio
   } catch (const JournalError& e) {
     return fail(0, e.what());
   }
-  for (std::size_t k = 1; k < marks.size(); ++k)
-    if (marks[k].records < marks[k - 1].records || marks[k - 1].closed)
+  // A closing link may be followed by more records only where the journal
+  // was resumed (SqliteJournalWriter::resume): the record at the seam must be
+  // the resume record, which the chain covers like any other.
+  std::set<std::size_t> seams;
+  for (std::size_t k = 0; k < marks.size(); ++k) {
+    if (k > 0 && marks[k].records < marks[k - 1].records)
       return fail(marks[k].records, "the chain's links are out of order (links were changed)");
+    if (marks[k].closed && (k + 1 < marks.size() || marks[k].records < rep.records))
+      seams.insert(marks[k].records);
+  }
 
   Digest d = chain.of_header(reader.header());
   if (d != reader.header_digest())
@@ -75,6 +90,12 @@ VerifyReport verify_journal(const SqliteJournalReader& reader, const VerifyOptio
               "or inserted";
         return false;
       }
+      if (seams.count(i) && !is_resume_record(r, i)) {
+        bad = i;
+        why = "records from " + std::to_string(i) +
+              " on come after the journal was closed: they were inserted";
+        return false;
+      }
       if (const auto* c = std::get_if<CommandRecord>(&r)) command_digests[c->seq] = d;
       rep.verified = i + 1;
       for (; mark < marks.size() && marks[mark].records == i + 1; ++mark) {
@@ -97,13 +118,9 @@ VerifyReport verify_journal(const SqliteJournalReader& reader, const VerifyOptio
     return fail(rep.records, "the chain says " + std::to_string(marks.back().records) +
                                  " records were written but the journal holds " +
                                  std::to_string(rep.records) + ": records were removed from the end");
-  // A closed journal's last link covers every record; after a crash the
-  // records since the last link are checked by their own digests only.
-  const std::size_t covered = marks.empty() ? 0 : marks.back().records;
-  const bool closed_mark = !marks.empty() && marks.back().closed;
-  if (closed_mark && covered < rep.records)
-    return fail(covered, "records from " + std::to_string(covered) +
-                             " on come after the journal was closed: they were inserted");
+  // A closed journal's last link covers every record (records after it are
+  // seams, checked above); after a crash the records since the last link are
+  // checked by their own digests only.
 
   try {
     reader.for_each_checkpoint([&](const Checkpoint& cp, const Digest& stored) {

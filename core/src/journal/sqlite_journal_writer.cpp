@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "c3d/core/journal/journal_verify.h"
 #include "c3d/core/journal/record_validation.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "journal_json.h"
@@ -95,6 +96,27 @@ struct SqliteJournalWriter::Impl {
         .bind(3, int64_t{closing ? 1 : 0})
         .run();
   }
+  void prepare() {
+    const Db& d = *db;
+    ins_header = std::make_unique<Stmt>(
+        d, "INSERT INTO header (id, version, fields, digest) VALUES (1, ?1, ?2, ?3)");
+    ins_device = std::make_unique<Stmt>(d, "INSERT INTO devices (id, name) VALUES (?1, ?2)");
+    ins_chunk = std::make_unique<Stmt>(
+        d,
+        "INSERT INTO sample_chunks (first_idx, last_idx, count, codec, base, data) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+    ins_command = std::make_unique<Stmt>(
+        d,
+        "INSERT INTO commands (idx, seq, t, user, command, hash, digest) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    ins_event = std::make_unique<Stmt>(
+        d, "INSERT INTO events (idx, t, name, data, digest) VALUES (?1, ?2, ?3, ?4, ?5)");
+    ins_checkpoint = std::make_unique<Stmt>(
+        d, "INSERT INTO checkpoints (seq, state, hash, digest) VALUES (?1, ?2, ?3, ?4)");
+    sel_command_digest = std::make_unique<Stmt>(d, "SELECT digest FROM commands WHERE seq = ?1");
+    ins_chain = std::make_unique<Stmt>(
+        d, "INSERT INTO chain (records, digest, closed) VALUES (?1, ?2, ?3)");
+  }
   void commit() {
     write_chunk();
     if (dirty && records - marked >= kRecordsPerMark) mark(false);
@@ -124,25 +146,60 @@ SqliteJournalWriter::SqliteJournalWriter(const std::string& path, SqliteJournalO
   m.db->exec("PRAGMA journal_mode = WAL");
   m.db->exec("PRAGMA synchronous = NORMAL");
   sqlite::create_schema(*m.db, m.chain.algorithm());
-  const Db& db = *m.db;
-  m.ins_header = std::make_unique<Stmt>(
-      db, "INSERT INTO header (id, version, fields, digest) VALUES (1, ?1, ?2, ?3)");
-  m.ins_device = std::make_unique<Stmt>(db, "INSERT INTO devices (id, name) VALUES (?1, ?2)");
-  m.ins_chunk = std::make_unique<Stmt>(
-      db,
-      "INSERT INTO sample_chunks (first_idx, last_idx, count, codec, base, data) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
-  m.ins_command = std::make_unique<Stmt>(
-      db,
-      "INSERT INTO commands (idx, seq, t, user, command, hash, digest) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
-  m.ins_event = std::make_unique<Stmt>(
-      db, "INSERT INTO events (idx, t, name, data, digest) VALUES (?1, ?2, ?3, ?4, ?5)");
-  m.ins_checkpoint = std::make_unique<Stmt>(
-      db, "INSERT INTO checkpoints (seq, state, hash, digest) VALUES (?1, ?2, ?3, ?4)");
-  m.sel_command_digest = std::make_unique<Stmt>(db, "SELECT digest FROM commands WHERE seq = ?1");
-  m.ins_chain = std::make_unique<Stmt>(
-      db, "INSERT INTO chain (records, digest, closed) VALUES (?1, ?2, ?3)");
+  m.prepare();
+}
+
+SqliteJournalWriter::SqliteJournalWriter(ResumeTag, const std::string& path,
+                                         SqliteJournalOptions options) {
+  if (!std::filesystem::exists(path)) throw JournalError(path + ": no journal to resume");
+  if (options.max_chunk_samples < 1 ||
+      options.max_chunk_samples > static_cast<std::size_t>(sqlite::kMaxChunkSamples))
+    throw JournalError("max_chunk_samples must be between 1 and 65536");
+  impl_ = std::make_unique<Impl>(path, std::move(options));
+  auto& m = *impl_;
+  // The writable connection first: it recovers the WAL of a killed writer and
+  // migrates an older schema in place, before anything is read.
+  m.db = std::make_unique<Db>(path, SQLITE_OPEN_READWRITE);
+  sqlite::open_schema(m.db, path, true);
+  m.db->exec("PRAGMA journal_mode = WAL");
+  m.db->exec("PRAGMA synchronous = NORMAL");
+
+  const SqliteJournalReader reader(path);
+  const VerifyReport report = verify_journal(reader, VerifyOptions{m.options.key});
+  if (!report.intact)
+    throw JournalError(path + ": cannot resume a journal that does not verify: " + report.message);
+  m.header_written = true;
+  m.last = m.chain.of_header(reader.header());
+  double last_t = 0;
+  reader.for_each(0, [&](std::size_t, const Record& r) {
+    m.bytes.clear();
+    append_canonical(m.bytes, r);
+    m.last = m.chain.next(m.last, m.bytes);
+    if (std::holds_alternative<CommandRecord>(r)) ++m.commands;
+    last_t = time_of(r);
+    ++m.records;
+    return true;
+  });
+  const auto names = reader.device_names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    m.devices.emplace_back(names[i], static_cast<int64_t>(i) + 1);
+  const auto marks = reader.chain_marks();
+  m.marked = marks.empty() ? 0 : marks.back().records;
+  resume_.records = m.records;
+  resume_.commands = m.commands;
+  resume_.last_t = last_t;
+  resume_.was_closed = report.closed;
+  m.prepare();
+  // Marks the seam, so that the verifier accepts records after a closing link.
+  append(EventRecord{last_t, kResumedEventKey,
+                     {{"records", m.records}, {"closed", report.closed}}});
+  flush();
+}
+
+std::unique_ptr<SqliteJournalWriter> SqliteJournalWriter::resume(const std::string& path,
+                                                                 SqliteJournalOptions options) {
+  return std::unique_ptr<SqliteJournalWriter>(
+      new SqliteJournalWriter(ResumeTag{}, path, std::move(options)));
 }
 
 SqliteJournalWriter::~SqliteJournalWriter() {

@@ -77,6 +77,11 @@ class Recorder {
   /// Writes `header` (on this thread), then starts the writer thread.
   Recorder(std::unique_ptr<JournalWriter> writer, const SessionHeader& header,
            RecorderOptions options = {});
+  /// Continues a journal opened by SqliteJournalWriter::resume (no header is
+  /// written): commands are numbered on from `from`, and the checkpoint
+  /// thread first follows `prior_commands`, the journal's commands so far.
+  Recorder(std::unique_ptr<JournalWriter> writer, const ResumePoint& from,
+           const std::vector<CommandRecord>& prior_commands, RecorderOptions options = {});
   /// close(), with errors swallowed.
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -105,6 +110,8 @@ class Recorder {
   RecorderStats stats() const;
 
  private:
+  void check_options();
+  void start(const std::vector<CommandRecord>& prior_commands);
   void run();
   /// The checkpoint thread: follows the commands, queues checkpoints.
   void run_checkpoints();

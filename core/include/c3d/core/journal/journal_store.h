@@ -26,6 +26,14 @@ class JournalError : public Error {
   int code_;
 };
 
+/// Where a resumed journal stood when it was opened again.
+struct ResumePoint {
+  std::size_t records = 0;  // records it held (the resume record not counted)
+  int64_t commands = 0;
+  double last_t = 0;        // time of its last record (0 if none)
+  bool was_closed = false;  // it had been closed (else its writer was killed)
+};
+
 class JournalWriter {
  public:
   virtual ~JournalWriter() = default;

@@ -24,11 +24,23 @@ struct SqliteJournalOptions {
   std::size_t max_chunk_samples = 4096;
 };
 
+/// The record a resumed journal starts with ({"records": n, "closed": bool}:
+/// how many records it held and whether it had been closed).
+inline constexpr const char* kResumedEventKey = "journal_resumed";
+
 class SqliteJournalWriter final : public JournalWriter {
  public:
   /// Creates a new journal at `path`. Refuses a path that exists (a journal
   /// is never overwritten). Throws JournalError.
   explicit SqliteJournalWriter(const std::string& path, SqliteJournalOptions options = {});
+  /// Opens an existing journal to append to it, as a server restarted after a
+  /// crash or a clean stop does: the WAL of a killed writer is recovered, an
+  /// older schema migrated, the whole chain verified (under options.key: a
+  /// journal of another key, or one that was changed, is refused) and
+  /// continued, and a kResumedEventKey record (at the last record's time) is
+  /// appended and committed. The header is already written. Throws JournalError.
+  static std::unique_ptr<SqliteJournalWriter> resume(const std::string& path,
+                                                     SqliteJournalOptions options = {});
   /// close(), with errors swallowed.
   ~SqliteJournalWriter() override;
   SqliteJournalWriter(const SqliteJournalWriter&) = delete;
@@ -51,8 +63,13 @@ class SqliteJournalWriter final : public JournalWriter {
 
   std::size_t record_count() const;
   int64_t command_count() const;
+  /// Where the journal stood when resume() opened it (all zero for a new one).
+  const ResumePoint& resumed_from() const { return resume_; }
 
  private:
+  struct ResumeTag {};
+  SqliteJournalWriter(ResumeTag, const std::string& path, SqliteJournalOptions options);
+  ResumePoint resume_;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
