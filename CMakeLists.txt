@@ -21,12 +21,13 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(c3d_add_library)
 
-# Modules depend one way: sim, grader and ar_runtime use core; grader and
-# ar_runtime may use sim's renderer.
+# Modules depend one way: sim, grader, ar_runtime and classroom use core;
+# grader, ar_runtime and classroom may use sim's renderer; classroom the grader.
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(grader)
 add_subdirectory(ar_runtime)
+add_subdirectory(classroom)
 if(C3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -13,7 +13,11 @@ PACKAGES=(
   libosmesa6-dev libfreetype-dev fonts-dejavu-core     # sim: offscreen renderer and its font
   libopencv-dev libapriltag-dev                        # ar_runtime: camera, calibration, tags
   chromium xvfb xdotool                                # grader's report test, AR window tests (xdotool types keys)
+  libboost1.81-dev                                     # classroom: Boost.Beast (HTTP, WebSocket)
 )
+# The browser client is built with Node.js and npm; a machine that has them
+# (from any source) keeps its own, else Debian's are installed.
+command -v npm >/dev/null 2>&1 || PACKAGES+=(nodejs npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -25,6 +29,11 @@ if ((${#missing[@]})); then
   [[ $(id -u) -ne 0 ]] && SUDO=sudo
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The classroom's browser client: npm packages pinned by package-lock.json.
+if [[ -f classroom/web/package-lock.json ]]; then
+  (cd classroom/web && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error && npm run --silent build)
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -1,5 +1,7 @@
 #include "c3d/ar_runtime/desktop_keys.h"
 
+#include "c3d/core/interaction/desktop_rig.h"
+
 #include <array>
 #include <utility>
 
@@ -49,11 +51,7 @@ std::optional<std::string> desktop_key_name(int code) {
   }
 }
 
-const std::vector<std::string>& desktop_key_names() {
-  static const std::vector<std::string> names{"left", "right", "up", "down", "page_up", "page_down",
-                                              "home", "end", "space", "0", "1", "w", "e", "d", "g", "t", "r", "f"};
-  return names;
-}
+const std::vector<std::string>& desktop_key_names() { return interaction::DesktopRig::key_names(); }
 
 bool is_quit_key(int code) {
   if (code < 0) return false;

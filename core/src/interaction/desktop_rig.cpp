@@ -95,4 +95,10 @@ std::vector<journal::Sample> DesktopRig::on_key(const KeyEvent& k) {
   return {};
 }
 
+const std::vector<std::string>& DesktopRig::key_names() {
+  static const std::vector<std::string> names{"left", "right", "up", "down", "page_up", "page_down",
+                                              "home", "end", "space", "0", "1", "w", "e", "d", "g", "t", "r", "f"};
+  return names;
+}
+
 }  // namespace c3d::interaction

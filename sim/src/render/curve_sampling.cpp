@@ -1,8 +1,8 @@
-#include "curve_sampling.h"
+#include "c3d/sim/render/curve_sampling.h"
 
 #include <cmath>
 
-namespace c3d::sim::render::detail {
+namespace c3d::sim::render {
 
 namespace {
 
@@ -63,4 +63,4 @@ CurveSamples sample_curve(const CurveGeometry& c, double tolerance) {
   return sample_curve(c, tolerance, c.first_parameter(), c.last_parameter());
 }
 
-}  // namespace c3d::sim::render::detail
+}  // namespace c3d::sim::render

@@ -10,7 +10,7 @@
 #include "c3d/core/errors.h"
 #include "c3d/core/surface_differential_geometry.h"
 #include "c3d/core/triangle_mesh.h"
-#include "curve_sampling.h"
+#include "c3d/sim/render/curve_sampling.h"
 #include "mesh_primitives.h"
 
 namespace c3d::sim::render::detail {

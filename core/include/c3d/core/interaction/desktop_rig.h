@@ -55,6 +55,10 @@ class DesktopRig {
   const Pose& hmd() const { return hmd_; }
   int64_t buttons() const { return buttons_; }
 
+  /// The key names above, in this order: left right up down page_up
+  /// page_down home end space 0 1 w e d g t r f.
+  static const std::vector<std::string>& key_names();
+
   static Pose home_pen();
   static Pose home_pip();
   static Pose home_hmd();

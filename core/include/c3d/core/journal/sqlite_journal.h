@@ -74,6 +74,11 @@ class SqliteJournalWriter final : public JournalWriter {
   std::unique_ptr<Impl> impl_;
 };
 
+/// A consistent copy of a journal that may be being written (a live room's):
+/// one read transaction's state, WAL included, as a self-contained file at
+/// `copy_path` (which must not exist). Throws JournalError.
+void snapshot_journal(const std::string& path, const std::string& copy_path);
+
 /// A link of the chain as stored at some commits: the digest after `records`
 /// records; `closed` on the link written by close().
 struct ChainMark {

@@ -1,5 +1,5 @@
 #pragma once
-// Internal: points along curves for tubes and combs, refined where the curve
+// Points along curves for tubes and combs, refined where the curve
 // turns, from the curves' exact evaluation (deterministic: fixed start grid,
 // fixed refinement rule).
 #include <vector>
@@ -7,7 +7,7 @@
 #include "c3d/core/curve_geometry.h"
 #include "c3d/core/value.h"
 
-namespace c3d::sim::render::detail {
+namespace c3d::sim::render {
 
 struct CurveSamples {
   std::vector<double> parameters;
@@ -23,4 +23,4 @@ struct CurveSamples {
 CurveSamples sample_curve(const CurveGeometry& curve, double tolerance, double first, double last);
 CurveSamples sample_curve(const CurveGeometry& curve, double tolerance);
 
-}  // namespace c3d::sim::render::detail
+}  // namespace c3d::sim::render
