@@ -147,7 +147,8 @@ class WsClient {
     return std::nullopt;
   }
   int close_code() const { return static_cast<int>(ws_.reason().code); }
-  std::string close_reason() const { return std::string(ws_.reason().reason); }
+  std::string close_reason() const { const auto& r = ws_.reason().reason;
+    return std::string(r.data(), r.size()); }
   void close() {
     beast::error_code ec;
     ws_.close(websocket::close_code::normal, ec);

@@ -115,7 +115,7 @@ TEST(ClassroomCli, PrintsWhereItListensAndSigtermClosesEveryJournal) {
   const int status = p.wait_exit();
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
-  journal::SqliteJournalReader reader(data.path() / "rooms" / "r.sqlite");
+  journal::SqliteJournalReader reader((data.path() / "rooms" / "r.sqlite").string());
   const auto rep = journal::verify_journal(reader, journal::VerifyOptions{journal::read_key_file((data.path() / "class.key").string())});
   EXPECT_TRUE(rep.intact) << rep.message;
   EXPECT_TRUE(rep.closed) << rep.message;
@@ -157,7 +157,7 @@ TEST(ClassroomCli, SigkillLosesNothingCommittedAndTheClassCarriesOn) {
   ASSERT_TRUE(ann.read_until([](const json& m) { return m.value("type", "") == "pong"; }));
   again.signal(SIGTERM);
   EXPECT_EQ(WEXITSTATUS(again.wait_exit()), 0);
-  journal::SqliteJournalReader reader(data.path() / "rooms" / "r.sqlite");
+  journal::SqliteJournalReader reader((data.path() / "rooms" / "r.sqlite").string());
   const auto rep = journal::verify_journal(reader, journal::VerifyOptions{journal::read_key_file((data.path() / "class.key").string())});
   EXPECT_TRUE(rep.intact && rep.closed) << rep.message;
 }

@@ -24,7 +24,7 @@ using nlohmann::json;
 using test::CapturingClient;
 using test::FakeClock;
 
-RoomConfig config_in(const test::TempDir& dir, std::vector<nlohmann::ordered_json> given = {}) {
+RoomConfig config_in(const c3d::test::TempDir& dir, std::vector<nlohmann::ordered_json> given = {}) {
   RoomConfig c;
   c.room = "r";
   c.name = "Room";
@@ -54,7 +54,7 @@ std::vector<journal::Record> records_of(const std::string& path) {
 }
 
 TEST(ClassroomRoom, JoinGetsWelcomeAndTheGivenObjects) {
-  test::TempDir dir;
+  c3d::test::TempDir dir;
   FakeClock clock;
   Room room(config_in(dir, {{{"op", "point"}, {"id", "A"}, {"at", {0.1, 0.2, 0.3}}}}), {}, clock.fn());
   auto client = std::make_shared<CapturingClient>();
@@ -69,7 +69,7 @@ TEST(ClassroomRoom, JoinGetsWelcomeAndTheGivenObjects) {
   EXPECT_EQ(a["defined"], true);
   room.close();
   // The given command is the journal's first command, with its hash.
-  const auto recs = records_of(dir.path() / "r.sqlite");
+  const auto recs = records_of((dir.path() / "r.sqlite").string());
   const auto& c = std::get<journal::CommandRecord>(recs.at(0));
   EXPECT_EQ(c.seq, 1);
   EXPECT_EQ(c.command["id"], "A");
@@ -77,7 +77,7 @@ TEST(ClassroomRoom, JoinGetsWelcomeAndTheGivenObjects) {
 }
 
 TEST(ClassroomRoom, KeysMoveThePenAndEveryoneSeesIt) {
-  test::TempDir dir;
+  c3d::test::TempDir dir;
   FakeClock clock;
   Room room(config_in(dir), {}, clock.fn());
   auto ann = std::make_shared<CapturingClient>();
@@ -96,7 +96,7 @@ TEST(ClassroomRoom, KeysMoveThePenAndEveryoneSeesIt) {
   EXPECT_NEAR(u["pen"]["pos"][0].get<double>(), home.x() + 2 * interaction::DesktopRig::kStep, 1e-12);
   room.close();
   // The key is journaled before the samples it made, at session time.
-  const auto recs = records_of(dir.path() / "r.sqlite");
+  const auto recs = records_of((dir.path() / "r.sqlite").string());
   int keys = 0, samples = 0;
   double first_key_t = -1;
   for (const auto& r : recs) {
@@ -111,7 +111,7 @@ TEST(ClassroomRoom, KeysMoveThePenAndEveryoneSeesIt) {
 }
 
 TEST(ClassroomRoom, ClientTimeIsMappedOnceAndNeverAheadOfTheRoom) {
-  test::TempDir dir;
+  c3d::test::TempDir dir;
   FakeClock clock;
   Room room(config_in(dir), {}, clock.fn());
   auto ann = std::make_shared<CapturingClient>();
@@ -125,7 +125,7 @@ TEST(ClassroomRoom, ClientTimeIsMappedOnceAndNeverAheadOfTheRoom) {
   room.handle(0, cc, pen(0.0, Vec3(0, 0, 0.1)), *ann, clock.now());      // behind: not before the last
   room.close();
   std::vector<double> ts;
-  for (const auto& r : records_of(dir.path() / "r.sqlite"))
+  for (const auto& r : records_of((dir.path() / "r.sqlite").string()))
     if (const auto* s = std::get_if<journal::Sample>(&r)) ts.push_back(s->t);
   ASSERT_EQ(ts.size(), 4u);
   EXPECT_DOUBLE_EQ(ts[0], 2.0);
@@ -135,7 +135,7 @@ TEST(ClassroomRoom, ClientTimeIsMappedOnceAndNeverAheadOfTheRoom) {
 }
 
 TEST(ClassroomRoom, RestartContinuesUsersIdsAndTheSignedJournal) {
-  test::TempDir dir;
+  c3d::test::TempDir dir;
   FakeClock clock;
   {
     Room room(config_in(dir), {}, clock.fn());
@@ -167,7 +167,7 @@ TEST(ClassroomRoom, RestartContinuesUsersIdsAndTheSignedJournal) {
     return st.state_hash;
   }();
   EXPECT_FALSE(hash_before.empty());
-  journal::SqliteJournalReader r(dir.path() / "r.sqlite");
+  journal::SqliteJournalReader r((dir.path() / "r.sqlite").string());
   const auto rep = journal::verify_journal(r, journal::VerifyOptions{"class-key"});
   EXPECT_TRUE(rep.intact) << rep.message;
   EXPECT_TRUE(rep.closed);
@@ -175,7 +175,7 @@ TEST(ClassroomRoom, RestartContinuesUsersIdsAndTheSignedJournal) {
 }
 
 TEST(ClassroomRoom, AKilledRoomReopensWithWhatWasCommitted) {
-  test::TempDir dir;
+  c3d::test::TempDir dir;
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -205,12 +205,12 @@ TEST(ClassroomRoom, AKilledRoomReopensWithWhatWasCommitted) {
   again.flush();
   EXPECT_FALSE(ann->objects().empty());
   again.close();
-  journal::SqliteJournalReader r(dir.path() / "r.sqlite");
+  journal::SqliteJournalReader r((dir.path() / "r.sqlite").string());
   EXPECT_TRUE(journal::verify_journal(r, journal::VerifyOptions{"class-key"}).intact);
 }
 
 TEST(ClassroomRoom, ASynthesizedSessionSentThroughARoomGivesItsConstruction) {
-  test::TempDir dir;
+  c3d::test::TempDir dir;
   const std::string source = std::string(C3D_SOURCE_DIR) + "/recordings/sessions/synth/curvature_circle_helix.sqlite";
   const auto recs = records_of(source);
   std::optional<std::string> last_hash;

@@ -244,7 +244,7 @@ TEST(ClassroomServer, AStoppedServerClosesItsJournalsAndARestartReopensTheRooms)
     s.stop();
   }
   {
-    journal::SqliteJournalReader reader(data.path() / "rooms" / "r.sqlite");
+    journal::SqliteJournalReader reader((data.path() / "rooms" / "r.sqlite").string());
     const std::string key = journal::read_key_file((data.path() / "class.key").string());
     const auto rep = journal::verify_journal(reader, journal::VerifyOptions{key});
     EXPECT_TRUE(rep.intact && rep.closed) << rep.message;

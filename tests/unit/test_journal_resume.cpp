@@ -49,16 +49,19 @@ SqliteJournalOptions keyed(const std::string& key) {
   return o;
 }
 
-void write_first_part(const std::string& path, const std::string& key, bool close) {
-  SqliteJournalWriter w(path, keyed(key));
+/// 302 records (300 samples, a command, a sample) in a new journal, flushed;
+/// closed if `close`, else the writer is returned open.
+std::unique_ptr<SqliteJournalWriter> write_first_part(const std::string& path, const std::string& key, bool close) {
+  auto w = std::make_unique<SqliteJournalWriter>(path, keyed(key));
   SessionHeader h;
   h.fields["recorder"] = "test";
-  w.write_header(h);
-  for (int i = 0; i < 300; ++i) w.append(pen_at(0.01 * i, 0.001 * i));
-  w.append(point_command(1, 3.0, "A", 1.0));
-  w.append(pen_at(3.01, 0.5));
-  w.flush();
-  if (close) w.close();
+  w->write_header(h);
+  for (int i = 0; i < 300; ++i) w->append(pen_at(0.01 * i, 0.001 * i));
+  w->append(point_command(1, 3.0, "A", 1.0));
+  w->append(pen_at(3.01, 0.5));
+  w->flush();
+  if (close) w->close();
+  return w;
 }
 
 TEST(JournalResume, ClosedJournalContinuesAndVerifiesUnderItsKey) {
@@ -96,8 +99,8 @@ TEST(JournalResume, KilledWriterIsRecoveredFromItsWal) {
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    write_first_part(path, "k1", false);  // flushed, never closed
-    _exit(0);                             // no destructor runs: as if killed
+    write_first_part(path, "k1", false).release();  // flushed, never closed
+    _exit(0);                                       // no destructor runs: as if killed
   }
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);

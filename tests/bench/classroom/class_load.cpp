@@ -221,7 +221,9 @@ int main(int argc, char** argv) {
   const double cpu0 = cpu_seconds(pid);
   const auto t0 = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
   for (auto& s : students) s->start(t0);
-  std::thread runner([&] { ioc.run_for(std::chrono::duration<double>(o.seconds + 2.0)); });
+  std::thread runner([&] {
+    ioc.run_for(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(o.seconds + 2.0)));
+  });
   runner.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds(pid) - cpu0;
