@@ -1,0 +1,94 @@
+// The student's page: join a room, draw it, and be its pen, PIP and head with mouse and keyboard
+// (desktop mode). The server runs the construction; this page only shows what it is told and sends
+// samples and keys.
+import { SceneView } from '../scene/scene_view.js';
+import { ReconnectingSocket, socketUrl } from '../net/reconnecting_socket.js';
+import * as U from '../scene/user_state.js';
+import { joinParamsFromUrl, showJoinForm } from './join_form.js';
+import { Sender } from './sender.js';
+import { attachKeys } from './key_map.js';
+import { PointerPen } from './pointer_pen.js';
+import { ViewCamera, isOrbitGesture, homePipSample } from './view_camera.js';
+import { Hud } from './hud.js';
+import { installTestHook } from './test_hook.js';
+
+const GIVE_UP_AFTER = 3;   // refused attempts before a first connection: a wrong code, most likely
+
+const canvas = document.querySelector('#view');
+const form = document.querySelector('#join');
+const hud = new Hud(document.body);
+const view = new SceneView(canvas, { viewerUser: null, preserveDrawingBuffer: true });
+const app = { view, socket: null, sender: null, pointer: null, camera: null, user: null, room: null, name: null };
+installTestHook(app);
+
+function join({ code, name }) {
+  app.name = name;
+  hud.setConnection(`joining as ${name}…`, 'connecting');
+  const socket = new ReconnectingSocket(socketUrl('/ws', { code, name }), {
+    onOpen: () => {
+      app.sender.reset();
+      hud.setConnection(`connected as ${name}`, 'open');
+    },
+    onClose: ({ code: closeCode, reason }) => {
+      if (socket.connections === 0 && socket.failures >= GIVE_UP_AFTER) {
+        socket.close();
+        hud.setConnection('not joined', 'closed');
+        showJoinForm(form, join, 'Could not join: check the code (or is the server running?).');
+        return;
+      }
+      hud.setConnection(`connection lost${reason ? ` (${reason})` : closeCode ? ` (${closeCode})` : ''}, reconnecting…`, 'reconnecting');
+    },
+    onMessage: (message) => onMessage(message),
+    onBinary: (buffer) => view.handleBinary(buffer),
+  });
+  app.socket = socket;
+  app.sender ??= new Sender((m) => socket.send(m));
+  app.sender.send = (m) => socket.send(m);
+  app.camera ??= new ViewCamera(canvas, view, app.sender);
+  app.pointer ??= new PointerPen(canvas, view, app.sender, { isOrbitGesture });
+  attachKeys(window, (key, down) => app.sender.discrete({ key, down }), (e) => e.target instanceof HTMLInputElement);
+}
+
+function onMessage(message) {
+  if (message?.type === 'welcome') {
+    // A fresh connection: the server sends its whole state again, so everything old goes.
+    view.clear();
+    if (Number.isInteger(message.user)) app.user = message.user;
+    if (typeof message.room === 'string') app.room = message.room;
+    view.setViewer(app.user);
+    hud.setConnection(`${app.name} (user ${app.user}) in ${app.room ?? '?'}`, 'open');
+    view.handleMessage(message);
+    app.camera.sendPose();   // the server learns where this student looks from the start
+    app.pipPlaced = false;
+    return;
+  }
+  view.handleMessage(message);
+  if (message?.type === 'users') {
+    const own = view.users.get(app.user);
+    if (own && !app.pipPlaced) {
+      // A desktop student has no tracked PIP: until the keys move it, it is held where the desktop
+      // rig keeps it (its home pose), so the panel is there for the mouse from the start.
+      app.pipPlaced = true;
+      if (!U.poseOf(own, 'pip')) app.sender.pose('pip', homePipSample());
+    }
+    if (own) {
+      hud.setStatus(U.statusOf(own));
+      hud.setHelp(U.helpOf(own));
+      app.camera.followServer(U.poseOf(own, 'hmd'));
+    }
+  } else if (message?.type === 'tasks') {
+    hud.setTasks(view.tasks);
+  } else if (typeof message?.error === 'string') {
+    hud.setError(message.error);
+    clearTimeout(app.errorTimer);
+    app.errorTimer = setTimeout(() => hud.setError(''), 5000);
+  }
+}
+
+const params = joinParamsFromUrl();
+if (params) {
+  form.hidden = true;
+  join(params);
+} else {
+  showJoinForm(form, join);
+}

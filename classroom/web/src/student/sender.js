@@ -1,0 +1,76 @@
+// What the student's page sends, kept well under the server's flood limit (at least 1,000 messages/s
+// are allowed; we stay near 100): pose samples are coalesced per device (only the newest pose is
+// sent, the pen at most 60 times a second, the head 30), discrete messages (keys, button changes)
+// go out in order through a token bucket. Every message is stamped with `t` when it is sent, so the
+// server sees the client's clock strictly in order.
+const RATE_PER_SECOND = 120;
+const BURST = 40;
+const MIN_INTERVAL = { pen: 1 / 60, pip: 1 / 60, hmd: 1 / 30 };
+
+export class Sender {
+  constructor(send, now = () => performance.now() / 1000) {
+    this.send = send;        // (object) => boolean
+    this.now = now;
+    this.tokens = BURST;
+    this.refilledAt = now();
+    this.queue = [];         // discrete messages, in order
+    this.latest = new Map(); // device -> sample waiting to be sent
+    this.sentAt = new Map(); // device -> when its last sample went out
+    this.sentCount = 0;
+    this.timer = setInterval(() => this.flush(), 1000 / 120);
+  }
+
+  refill() {
+    const t = this.now();
+    this.tokens = Math.min(BURST, this.tokens + (t - this.refilledAt) * RATE_PER_SECOND);
+    this.refilledAt = t;
+  }
+
+  /** The newest pose of a device; an older one still waiting is replaced. */
+  pose(device, sample) {
+    this.latest.set(device, sample);
+    this.flush();
+  }
+
+  /** A message that must arrive (a key, a button press or release), after any waiting pose of its device. */
+  discrete(message, device = null) {
+    if (device && message.sample) this.latest.delete(device);   // the new sample carries the newest pose
+    this.queue.push(message);
+    this.flush();
+  }
+
+  /** Forgets what waits (a new connection starts from the present). */
+  reset() {
+    this.queue = [];
+    this.latest.clear();
+  }
+
+  flush() {
+    this.refill();
+    while (this.queue.length > 0 && this.tokens >= 1) {
+      if (!this.emit(this.queue[0])) return;
+      this.queue.shift();
+    }
+    if (this.queue.length > 0) return;   // poses wait behind discrete messages
+    const t = this.now();
+    for (const [device, sample] of this.latest) {
+      if (this.tokens < 1) return;
+      if (t - (this.sentAt.get(device) ?? -Infinity) < MIN_INTERVAL[device]) continue;
+      if (!this.emit({ sample })) return;
+      this.latest.delete(device);
+      this.sentAt.set(device, t);
+    }
+  }
+
+  emit(message) {
+    const stamped = { t: this.now(), ...message };
+    if (!this.send(stamped)) return false;
+    this.tokens -= 1;
+    this.sentCount += 1;
+    return true;
+  }
+
+  stop() {
+    clearInterval(this.timer);
+  }
+}

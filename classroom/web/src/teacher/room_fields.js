@@ -1,0 +1,40 @@
+// Reading the entries of GET /api/rooms, /api/exercises and /api/journals without trusting their
+// shape: names may be plain strings or objects, counts may be missing.
+const str = (v) => (typeof v === 'string' ? v : typeof v === 'number' ? String(v) : '');
+const num = (v) => (typeof v === 'number' && Number.isFinite(v) ? v : null);
+
+export function roomId(room) { return str(room?.room ?? room?.id); }
+export function roomName(room) { return str(room?.name) || roomId(room); }
+export function roomCode(room) { return str(room?.code ?? room?.join_code); }
+export function roomExercise(room) { return str(room?.exercise); }
+
+export function roomUsers(room) {
+  const users = Array.isArray(room?.users) ? room.users : [];
+  return users.map((u, index) => (typeof u === 'string'
+    ? { name: u, connected: null, index }
+    : { name: str(u?.name) || `user ${index}`, connected: typeof u?.connected === 'boolean' ? u.connected : null, index: Number.isInteger(u?.user) ? u.user : index }));
+}
+
+export function roomCounts(room) {
+  return {
+    samples: num(room?.samples ?? room?.counts?.samples),
+    commands: num(room?.commands ?? room?.counts?.commands),
+  };
+}
+
+export function roomTasks(room) {
+  // {graded, error, score, max_score, tasks: [...]} as the server gives it (null before a first grade).
+  const tasks = Array.isArray(room?.tasks?.tasks) ? room.tasks.tasks : Array.isArray(room?.tasks) ? room.tasks : [];
+  return tasks.filter((t) => t && typeof t.name === 'string').map((t) => ({ name: t.name, status: str(t.status) || '?' }));
+}
+
+export function exerciseId(ex) { return typeof ex === 'string' ? ex : str(ex?.exercise ?? ex?.id ?? ex?.name); }
+export function exerciseTitle(ex) { return typeof ex === 'string' ? ex : str(ex?.title) || exerciseId(ex); }
+
+export function journalName(j) { return typeof j === 'string' ? j : str(j?.name ?? j?.journal ?? j?.room); }
+export function journalLabel(j) {
+  if (typeof j === 'string') return j;
+  const name = journalName(j);
+  const title = str(j?.title);
+  return title && title !== name ? `${title} (${name})` : name;
+}
