@@ -55,5 +55,13 @@ export function installTestHook(app) {
     /** Drops the WebSocket as a network would; the client reconnects by itself. */
     dropConnection() { app.socket?.drop(); },
     renderNow() { view.renderNow(); },
+    /** The view as a PNG data URL (the 3D canvas only, without the page's text). */
+    snapshot() { view.renderNow(); return view.canvas.toDataURL('image/png'); },
+    /** Hides or shows an object locally (tests check that the reference pictures notice). */
+    setDrawn(id, drawn) {
+      const group = view.objects.get(id)?.group;
+      if (group) group.visible = drawn;
+      view.renderNow();
+    },
   };
 }

@@ -65,6 +65,8 @@ window.c3dTeacher = {
   users() { return app.watch ? [...app.watch.view.users].map(([index, u]) => ({ index, ...u })) : []; },
   get frames() { return app.watch?.view.frames ?? 0; },
   renderNow() { app.watch?.view.renderNow(); },
+  snapshot() { app.watch.view.renderNow(); return app.watch.view.canvas.toDataURL('image/png'); },
+  get camera() { return app.watch ? app.watch.cameraSelect.value : null; },
 };
 
 const token = storedToken();

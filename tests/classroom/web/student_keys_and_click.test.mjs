@@ -1,0 +1,76 @@
+// (a) A desktop student joins, presses keys and the pen moves (the server's `users` message shows the
+// new pose), and a mouse click on a drawn point selects it (the `users` selection shows its id).
+import { runTest, waitFor, near } from './lib/harness.mjs';
+import { checkPrerequisites } from './lib/paths.mjs';
+import { startServer } from './lib/server.mjs';
+import { TeacherApi } from './lib/api.mjs';
+import { launchBrowser } from './lib/browser.mjs';
+import { openStudent, waitForObjects, ownUser, selectObject } from './lib/student.mjs';
+
+// DesktopRig::home_pen and kStep (1 cm per key).
+const HOME_PEN = [0, -0.4, 0.3];
+const GIVEN = ['X0', 'X1', 'Z0', 'Z1', 'Rx', 'Rz', 'cx', 'cz', 'i', 'P'];
+
+await runTest('student: keys move the pen, a click selects a point', async (t) => {
+  checkPrerequisites();
+  const server = await startServer();
+  t.cleanup(async () => {
+    const { code } = await server.stop();
+    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
+  });
+  const api = new TeacherApi(server);
+  const room = await api.createRoom('keys and click');
+  const browser = await launchBrowser();
+  t.cleanup(() => browser.close());
+  const page = await browser.newPage(t.log);
+
+  const user = await openStudent(page, server, room.code, 'alice');
+  t.check(user === 0, 'the first student is user 0', `user ${user}`);
+  await waitForObjects(page, GIVEN);
+  t.check(true, 'the exercise\'s given objects are drawn');
+
+  // Keys: the first starts the rig at its home poses; left moves the pen -1 cm in x, up +1 cm in y,
+  // page up +1 cm in z.
+  await page.focus('#view');
+  await page.keyboard.press('ArrowLeft');
+  const afterLeft = await waitFor(page, 'the pen 1 cm left of home', (p) => {
+    const own = window.c3d.users().find((u) => u.index === window.c3d.user);
+    const pos = own?.pen?.pos;
+    return pos && Math.abs(pos[0] - p[0]) < 1e-9 && Math.abs(pos[1] - p[1]) < 1e-9 && Math.abs(pos[2] - p[2]) < 1e-9 && pos;
+  }, [[HOME_PEN[0] - 0.01, HOME_PEN[1], HOME_PEN[2]]]);
+  t.check(near(afterLeft, [-0.01, -0.4, 0.3], 1e-9), 'left: the server\'s pen pose is (-0.01, -0.4, 0.3)', JSON.stringify(afterLeft));
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('PageUp');
+  await page.keyboard.press('PageUp');
+  const afterMore = await waitFor(page, 'the pen moved by up and 2 x page up', () => {
+    const own = window.c3d.users().find((u) => u.index === window.c3d.user);
+    const pos = own?.pen?.pos;
+    return pos && Math.abs(pos[2] - 0.32) < 1e-9 && pos;
+  });
+  t.check(near(afterMore, [-0.01, -0.39, 0.32], 1e-9), 'up, page up x2: the pen at (-0.01, -0.39, 0.32)', JSON.stringify(afterMore));
+  const own = await ownUser(page);
+  t.check(own?.pip !== null && own?.hmd !== null, 'the user has pip and hmd poses', JSON.stringify({ pip: own?.pip, hmd: own?.hmd }));
+
+  // The mouse: a click on a drawn point selects it.
+  const points = ['P', 'Rz', 'X0', 'X1', 'Z0', 'Z1', 'Rx'];
+  let target = null;
+  for (const id of points) {
+    const hit = await page.evaluate((id) => {
+      const p = window.c3d.samplePoints(id)[0];
+      const s = p && window.c3d.screenOf(p);
+      if (!s || s[0] < 0 || s[1] < 0 || s[0] > innerWidth || s[1] > innerHeight) return null;
+      return window.c3d.pickAt(s[0], s[1])?.id ?? null;
+    }, id);
+    if (hit === id) { target = id; break; }
+  }
+  t.check(target !== null, 'a given point is visible and pickable from the home view', String(target));
+  if (target) {
+    await selectObject(page, target, { avoid: points.filter((p) => p !== target) });
+    const selection = (await ownUser(page))?.selection;
+    t.check(JSON.stringify(selection) === JSON.stringify([target]), `the server's selection is [${target}]`, JSON.stringify(selection));
+    const status = await page.evaluate(() => window.c3d.status());
+    t.check(!status.error, 'no error on the status line', JSON.stringify(status));
+  }
+  const sent = await page.evaluate(() => window.c3d.sent);
+  t.check(sent > 0 && sent < 500, 'the page sent a sane number of messages', String(sent));
+});
