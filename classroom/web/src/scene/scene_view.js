@@ -12,7 +12,8 @@ import { Avatar } from './avatars.js';
 import { userColor, colorOr, SELECTION_COLOR, HIGHLIGHT_COLOR } from './colors.js';
 import * as U from './user_state.js';
 
-const DEFAULT_FOV = 60;
+// Vertical field of view: 70 degrees shows the whole PIP at its desktop home pose beside the scene.
+const DEFAULT_FOV = 70;
 const isPositive = (v) => typeof v === 'number' && Number.isFinite(v) && v > 0 && v < 10;
 
 export class SceneView {

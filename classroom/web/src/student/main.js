@@ -46,7 +46,7 @@ function join({ code, name }) {
   app.sender.send = (m) => socket.send(m);
   app.camera ??= new ViewCamera(canvas, view, app.sender);
   app.pointer ??= new PointerPen(canvas, view, app.sender, { isOrbitGesture });
-  attachKeys(window, (key, down) => app.sender.discrete({ key, down }), (e) => e.target instanceof HTMLInputElement);
+  app.detachKeys ??= attachKeys(window, (key, down) => app.sender.discrete({ key, down }), (e) => e.target instanceof HTMLInputElement);
 }
 
 function onMessage(message) {

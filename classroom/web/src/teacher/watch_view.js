@@ -34,15 +34,19 @@ export class WatchView {
     this.target = target;
     this.title.textContent = mode === 'replay' ? `replay of ${target}` : `room ${target} (live)`;
     this.timeline.root.hidden = mode !== 'replay';
-    this.socket = new ReconnectingSocket(socketUrl('/ws/teacher', { token: this.token, [mode]: target }), {
-      onOpen: () => { this.view.clear(); this.root.dataset.state = 'open'; },
-      onClose: () => { this.root.dataset.state = 'reconnecting'; },
+    // Frames of a socket that has been replaced (another room chosen) are ignored.
+    const current = () => this.socket === socket;
+    const socket = new ReconnectingSocket(socketUrl('/ws/teacher', { token: this.token, [mode]: target }), {
+      onOpen: () => { if (current()) { this.view.clear(); this.root.dataset.state = 'open'; } },
+      onClose: () => { if (current()) this.root.dataset.state = 'reconnecting'; },
       onMessage: (message) => {
+        if (!current()) return;
         if (message?.type === 'replay') this.timeline.show(message);
         else this.view.handleMessage(message);
       },
-      onBinary: (buffer) => this.view.handleBinary(buffer),
+      onBinary: (buffer) => { if (current()) this.view.handleBinary(buffer); },
     });
+    this.socket = socket;
   }
 
   refreshCameraChoices() {
