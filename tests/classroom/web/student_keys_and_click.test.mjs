@@ -71,6 +71,33 @@ await runTest('student: keys move the pen, a click selects a point', async (t) =
     const status = await page.evaluate(() => window.c3d.status());
     t.check(!status.error, 'no error on the status line', JSON.stringify(status));
   }
+  // Untrusted input: odd messages and frames do not stop the page, which goes on working.
+  const junk = [null, 42, 'text', [], { type: 'object' }, { type: 'object', id: 5 }, { type: 'object', id: 'j1', draw: { point: [NaN, 0, 0] } },
+    { type: 'object', id: 'j2', draw: { segment: [[0, 0], 'x'] } }, { type: 'object', id: 'j3', draw: { disc: { center: [0, 0, 0], normal: [0, 0, 0], radius: 1 } } },
+    { type: 'object', id: 'j4', draw: { sphere: { center: [0, 0, 0], radius: -1 } } }, { type: 'object', id: 'j5', draw: { arrows: { origin: [0, 0, 0], axes: 'no' } } },
+    { type: 'object', id: 'j6', rev: 1, draw: { binary: true } }, { type: 'object', id: 'j7', draw: { unknown: 1 } },
+    { type: 'users', users: 'x' }, { type: 'users', users: [null, { user: -1 }, { user: 0, pen: { pos: [1, 2], rot: 'r' } }] },
+    { type: 'pip', user: 0, widgets: [{ name: 1 }, { name: 'x', rect: [0, 0] }, null] }, { type: 'removed', ids: null },
+    { type: 'removed', ids: [1, null, 'nothing'] }, { type: 'tasks', tasks: 'x' }, { type: 'welcome-not' }, { error: 'injected error' },
+    { binary: btoa('C3DG') }, { binary: btoa('\x43\x33\x44\x47\x01\x00\x00\x00\xff\xff\x01\x00') }];
+  await page.evaluate((junk) => { for (const m of junk) window.c3d.inject(m); }, junk);
+  t.check(page.errors.length === 0, 'no uncaught error in the page after odd messages', page.errors.join('; '));
+  t.check(await page.evaluate(() => window.c3d.drawn('P') && window.c3d.lastError === 'injected error'), 'the scene is still there; an {"error"} is shown');
+  // The server's pen is where the mouse put it; the key moves the rig's pen (kept by the server
+  // apart from the mouse's samples, or following them: either way 1 cm towards the user).
+  await page.evaluate(() => window.c3d.inject({ type: 'noise' }));
+  const penBefore = await page.evaluate(() => window.c3d.users().find((u) => u.index === window.c3d.user)?.pen?.pos ?? null);
+  await page.keyboard.press('ArrowDown');
+  const afterJunk = await waitFor(page, 'the pen moving again after the odd messages', (before) => {
+    const own = window.c3d.users().find((u) => u.index === window.c3d.user);
+    const pos = own?.pen?.pos;
+    return Array.isArray(pos) && pos.length === 3 && JSON.stringify(pos) !== JSON.stringify(before) && pos;
+  }, [penBefore]);
+  const fromRig = near(afterJunk, [-0.01, -0.4, 0.32], 1e-9);
+  const fromMouse = Array.isArray(penBefore) && near(afterJunk, [penBefore[0], penBefore[1] - 0.01, penBefore[2]], 1e-9);
+  t.check(fromRig || fromMouse, 'down: the pen 1 cm towards the user', `${JSON.stringify(afterJunk)} (before ${JSON.stringify(penBefore)}, the rig's (-0.01, -0.4, 0.32))`);
+  t.log(fromRig ? 'the key moved the rig\'s own pen (the server keeps it apart from the mouse\'s samples)' : 'the key moved the pen from where the mouse left it');
+
   const sent = await page.evaluate(() => window.c3d.sent);
   t.check(sent > 0 && sent < 500, 'the page sent a sane number of messages', String(sent));
 });

@@ -38,8 +38,8 @@ function join({ code, name }) {
       }
       hud.setConnection(`connection lost${reason ? ` (${reason})` : closeCode ? ` (${closeCode})` : ''}, reconnecting…`, 'reconnecting');
     },
-    onMessage: (message) => onMessage(message),
-    onBinary: (buffer) => view.handleBinary(buffer),
+    onMessage: (message) => app.onMessage(message),
+    onBinary: (buffer) => app.onBinary(buffer),
   });
   app.socket = socket;
   app.sender ??= new Sender((m) => socket.send(m));
@@ -84,6 +84,16 @@ function onMessage(message) {
     app.errorTimer = setTimeout(() => hud.setError(''), 5000);
   }
 }
+
+app.onMessage = (message) => {
+  try {
+    onMessage(message);
+  } catch (error) {
+    // Nothing the server (or anyone in between) sends may stop the page.
+    console.warn('c3d: message not used:', error);
+  }
+};
+app.onBinary = (buffer) => view.handleBinary(buffer);
 
 const params = joinParamsFromUrl();
 if (params) {

@@ -52,6 +52,18 @@ export function installTestHook(app) {
     camera() {
       return { position: view.camera.position.toArray(), quaternion: view.camera.quaternion.toArray() };
     },
+    /**
+     * Hands the client a message as if the server had sent it (tests of untrusted input): a JSON
+     * value, or {binary: base64} for a binary frame.
+     */
+    inject(message) {
+      if (message && typeof message.binary === 'string') {
+        const bytes = Uint8Array.from(atob(message.binary), (c) => c.charCodeAt(0));
+        app.onBinary(bytes.buffer);
+      } else {
+        app.onMessage(message);
+      }
+    },
     /** Drops the WebSocket as a network would; the client reconnects by itself. */
     dropConnection() { app.socket?.drop(); },
     renderNow() { view.renderNow(); },

@@ -25,7 +25,8 @@ export async function launchBrowser() {
     async newPage(log) {
       const page = await browser.newPage();
       await page.setViewport(VIEWPORT);
-      page.on('pageerror', (e) => log?.(`page error: ${e.message}`));
+      page.errors = [];   // uncaught exceptions in the page: a test expects none
+      page.on('pageerror', (e) => { page.errors.push(e.message); log?.(`page error: ${e.message}`); });
       page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warn') log?.(`console ${m.type()}: ${m.text()}`); });
       return page;
     },
