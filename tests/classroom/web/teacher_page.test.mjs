@@ -64,6 +64,20 @@ await runTest('teacher: rooms live, statuses turn correct, watch and replay', as
   const users = await teacher.evaluate(() => window.c3dTeacher.users().map((u) => ({ index: u.index, name: u.name, pen: Boolean(u.pen), hmd: Boolean(u.hmd) })));
   t.check(users.some((u) => u.name === 'dora' && u.pen && u.hmd), 'the live view has the student\'s pen and head', JSON.stringify(users));
 
+  // The camera through the student's head: the teacher sees what the student sees.
+  const dora = users.find((u) => u.name === 'dora');
+  await teacher.select('#watch-area select.camera', String(dora.index));
+  const head = await waitFor(teacher, 'the camera at dora\'s head', (index) => {
+    const u = window.c3dTeacher.users().find((x) => x.index === index);
+    const c = window.c3dTeacher.cameraPose();
+    const close = (a, b) => a.every((v, k) => Math.abs(v - b[k]) < 1e-6);
+    return u?.hmd && close(c.pos, u.hmd.pos) && (close(c.rot, u.hmd.rot) || close(c.rot, u.hmd.rot.map((v) => -v))) && { camera: c, hmd: u.hmd };
+  }, [dora.index]);
+  t.check(Boolean(head), 'the teacher\'s camera takes the student\'s head pose', JSON.stringify(head));
+  await teacher.select('#watch-area select.camera', 'above');
+  const above = await teacher.evaluate(() => window.c3dTeacher.cameraPose());
+  t.check(Math.abs(above.rot[0]) > 0.999999, 'from above: looking straight down (identity rotation)', JSON.stringify(above));
+
   // The replay of the room's journal.
   await teacher.click('#reload-journals');
   await waitFor(teacher, 'the room\'s journal listed', (room) => [...document.querySelectorAll('#journals li')].some((li) => li.dataset.journal === room), [room]);

@@ -67,6 +67,10 @@ window.c3dTeacher = {
   renderNow() { app.watch?.view.renderNow(); },
   snapshot() { app.watch.view.renderNow(); return app.watch.view.canvas.toDataURL('image/png'); },
   get camera() { return app.watch ? app.watch.cameraSelect.value : null; },
+  cameraPose() {
+    const c = app.watch?.view.camera;
+    return c ? { pos: c.position.toArray(), rot: [c.quaternion.w, c.quaternion.x, c.quaternion.y, c.quaternion.z] } : null;
+  },
 };
 
 const token = storedToken();
