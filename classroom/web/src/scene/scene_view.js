@@ -27,18 +27,24 @@ export class SceneView {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer });
     this.renderer.setPixelRatio(1);   // the same pixels on every machine (reference screenshots)
     this.scene = new THREE.Scene();
-    this.scene.background = new THREE.Color('#15181c');
+    this.background = new THREE.Color('#15181c');
+    this.scene.background = this.background;
     this.camera = new THREE.PerspectiveCamera(DEFAULT_FOV, 1, 0.01, 100);
     this.camera.up.set(0, 0, 1);
     this.scene.add(new THREE.AmbientLight('#ffffff', 1.2));
     const sun = new THREE.DirectionalLight('#ffffff', 1.6);
     sun.position.set(1, -2, 3);
     this.scene.add(sun);
-    this.scene.add(this.makeGrid());
+    // Everything of the room hangs under `world` (construction.md's frame, z up). On a screen it is the
+    // scene's frame; in WebXR (y up) the headset code turns it (xr_mapping.js).
+    this.world = new THREE.Group();
+    this.world.name = 'world';
+    this.scene.add(this.world);
+    this.world.add(this.makeGrid());
     this.objectsRoot = new THREE.Group();
     this.avatarsRoot = new THREE.Group();
     this.pipsRoot = new THREE.Group();
-    this.scene.add(this.objectsRoot, this.avatarsRoot, this.pipsRoot);
+    this.world.add(this.objectsRoot, this.avatarsRoot, this.pipsRoot);
 
     this.viewerUser = viewerUser;
     this.cameraUser = viewerUser;
@@ -319,6 +325,7 @@ export class SceneView {
 
   loop() {
     requestAnimationFrame(() => this.loop());
+    if (this.suspendLoop) return;   // a WebXR session renders in its own frame loop
     this.resize();
     if (!this.dirty) return;
     this.dirty = false;

@@ -11,6 +11,8 @@ import { PointerPen } from './pointer_pen.js';
 import { ViewCamera, isOrbitGesture, homePipSample } from './view_camera.js';
 import { Hud } from './hud.js';
 import { installTestHook } from './test_hook.js';
+import { installEmulation } from '../xr/emulation.js';
+import { XrSession, supportedMode } from '../xr/xr_session.js';
 
 const GIVE_UP_AFTER = 3;   // refused attempts before a first connection: a wrong code, most likely
 
@@ -20,6 +22,8 @@ const hud = new Hud(document.body);
 const view = new SceneView(canvas, { viewerUser: null, preserveDrawingBuffer: true });
 const app = { view, socket: null, sender: null, pointer: null, camera: null, user: null, room: null, name: null };
 installTestHook(app);
+// One sender for the page's life, to whichever connection is current (false while there is none).
+app.sender = new Sender((m) => app.socket?.send(m) ?? false);
 
 function join({ code, name }) {
   app.name = name;
@@ -42,8 +46,6 @@ function join({ code, name }) {
     onBinary: (buffer) => app.onBinary(buffer),
   });
   app.socket = socket;
-  app.sender ??= new Sender((m) => socket.send(m));
-  app.sender.send = (m) => socket.send(m);
   app.camera ??= new ViewCamera(canvas, view, app.sender);
   app.pointer ??= new PointerPen(canvas, view, app.sender, { isOrbitGesture });
   app.detachKeys ??= attachKeys(window, (key, down) => app.sender.discrete({ key, down }), (e) => e.target instanceof HTMLInputElement);
@@ -95,6 +97,27 @@ app.onMessage = (message) => {
 };
 app.onBinary = (buffer) => view.handleBinary(buffer);
 
+/** WebXR where the browser offers it: a button (immersive-ar first, else immersive-vr). */
+async function offerXr(device) {
+  const xr = () => (app.xr ??= new XrSession(view, app.sender));
+  if (device) {
+    window.c3dXR = {
+      device,
+      enter: (mode) => xr().enter(mode),
+      get frames() { return app.xr?.frames ?? 0; },
+      get mode() { return app.xr?.session ? app.xr.mode : null; },
+    };
+  }
+  const mode = await supportedMode();
+  if (!mode) return;
+  const button = document.querySelector('#enter-xr');
+  button.textContent = mode === 'immersive-ar' ? 'Enter AR' : 'Enter VR';
+  button.hidden = false;
+  button.onclick = () => xr().enter(mode).catch((e) => hud.setError(`WebXR: ${e.message}`));
+}
+
+// The emulated headset (test mode) must be in place before anything asks for navigator.xr.
+const emulated = await installEmulation();
 const params = joinParamsFromUrl();
 if (params) {
   form.hidden = true;
@@ -102,3 +125,4 @@ if (params) {
 } else {
   showJoinForm(form, join);
 }
+offerXr(emulated).catch((e) => console.warn('c3d: WebXR not offered:', e));
