@@ -1,10 +1,10 @@
 // What the student's page sends, kept well under the server's flood limit (at least 1,000 messages/s
-// are allowed; we stay near 100): pose samples are coalesced per device (only the newest pose is
+// are allowed; we send at most 200): pose samples are coalesced per device (only the newest pose is
 // sent, the pen at most 60 times a second, the head 30), discrete messages (keys, button changes)
 // go out in order through a token bucket. Every message is stamped with `t` when it is sent, so the
 // server sees the client's clock strictly in order.
-const RATE_PER_SECOND = 120;
-const BURST = 40;
+const RATE_PER_SECOND = 200;
+const BURST = 50;
 const MIN_INTERVAL = { pen: 1 / 60, pip: 1 / 60, hmd: 1 / 30 };
 
 export class Sender {
