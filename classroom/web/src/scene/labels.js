@@ -20,7 +20,9 @@ export function makeLabel(text, color = '#ffffff') {
   context.fillText(text, 6, canvas.height / 2);
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
-  const material = new THREE.SpriteMaterial({ map: texture, depthTest: false, sizeAttenuation: false });
+  // Depth-tested: the opaque PIP and points hide labels behind them; translucent surfaces write no
+  // depth, so labels show through them.
+  const material = new THREE.SpriteMaterial({ map: texture, depthTest: true, depthWrite: false, sizeAttenuation: false });
   const sprite = new THREE.Sprite(material);
   const height = 0.035;   // of the viewport's height
   sprite.scale.set((height * canvas.width) / canvas.height, height, 1);

@@ -4,7 +4,7 @@
 // heads, the viewer's PIP, labels. The world is construction.md's, z up. It renders on demand (after a
 // change), not every frame: the machines running a class are small.
 import * as THREE from 'three';
-import { meshesFor, tint, dispose } from './object_meshes.js';
+import { meshesFor, tint, dispose, RANK_SURFACE } from './object_meshes.js';
 import { makeLabel } from './labels.js';
 import { parseGeometryFrame } from './geometry_frame.js';
 import { PipPanel, PANEL_WIDTH, PANEL_HEIGHT } from './pip_panel.js';
@@ -359,8 +359,9 @@ export class SceneView {
 
   /**
    * What the ray through (x, y) points at: {point, distance, id, rank} or {point, distance, pip: true}
-   * or null. The viewer's PIP, being opaque, hides what is behind it; otherwise points beat curves beat
-   * surfaces (the interaction layer's order), the nearest within a rank.
+   * or null. The viewer's PIP, being opaque, hides what is behind it (and beats surfaces in front of
+   * it); otherwise points beat curves beat surfaces (the interaction layer's order), the nearest
+   * within a rank.
    */
   pick(x, y) {
     const raycaster = this.rayAt(x, y);
@@ -373,8 +374,11 @@ export class SceneView {
     for (const entry of this.objects.values()) {
       if (entry.group?.visible) for (const mesh of entry.meshes) if (mesh.userData.pick) targets.push(mesh);
     }
+    // The PIP hides what is behind it; of what is in front of it only points and curves count: a
+    // translucent surface between the eye and the panel (the panel held inside a cylinder) does not
+    // keep the pen from the buttons seen through it.
     const hits = raycaster.intersectObjects(targets, false)
-      .filter((h) => !pipHit || h.distance < pipHit.distance);
+      .filter((h) => !pipHit || (h.distance < pipHit.distance && h.object.userData.pick.rank !== RANK_SURFACE));
     hits.sort((a, b) => a.object.userData.pick.rank - b.object.userData.pick.rank || a.distance - b.distance);
     if (hits.length > 0) {
       const h = hits[0];
