@@ -26,6 +26,7 @@ await runTest('student: reconnects as the same user after a dropped connection a
   t.check(await openStudent(first, server, room.code, 'emil') === 0, 'emil is user 0');
   t.check(await openStudent(page, server, room.code, 'fay') === 1, 'fay is user 1');
   await waitForObjects(page, GIVEN);
+  await page.bringToFront();
   await selectObject(page, 'P', { avoid: ['X0', 'X1', 'Z0', 'Z1', 'Rx', 'Rz'] });
 
   // Dropped by the client.

@@ -61,6 +61,7 @@ await runTest('screenshots: the student\'s and the teacher\'s view match their r
   await student.evaluate(() => window.c3d.setDrawn('i', true));
 
   const teacher = await browser.newPage(t.log);
+  await teacher.bringToFront();
   await openTeacher(teacher, server);
   await waitFor(teacher, 'the room listed', (room) => window.c3dTeacher.rooms.some((r) => r.room === room), [room.room]);
   await teacher.evaluate((room) => [...document.querySelectorAll('#rooms tbody tr')].find((r) => r.dataset.room === room).querySelector('button.watch').click(), room.room);

@@ -50,6 +50,7 @@ await runTest('teacher: rooms live, statuses turn correct, watch and replay', as
     const row = [...document.querySelectorAll('#rooms tbody tr')].find((r) => r.dataset.room === room);
     return row?.querySelector('.users')?.textContent.includes('dora');
   }, [room]);
+  await student.bringToFront();
   const made = await constructWithPip(student, ['curvature_center', 'curvature_circle', 'curvature_radius'], t);
   const ids = Object.values(made).map((o) => o.id);
 
@@ -64,6 +65,7 @@ await runTest('teacher: rooms live, statuses turn correct, watch and replay', as
   const users = await teacher.evaluate(() => window.c3dTeacher.users().map((u) => ({ index: u.index, name: u.name, pen: Boolean(u.pen), hmd: Boolean(u.hmd) })));
   t.check(users.some((u) => u.name === 'dora' && u.pen && u.hmd), 'the live view has the student\'s pen and head', JSON.stringify(users));
 
+  await teacher.bringToFront();
   // The camera through the student's head: the teacher sees what the student sees.
   const dora = users.find((u) => u.name === 'dora');
   await teacher.select('#watch-area select.camera', String(dora.index));

@@ -15,6 +15,7 @@ export async function launchBrowser() {
     executablePath: CHROMIUM,
     headless: true,
     userDataDir: profile,
+    protocolTimeout: 60000,
     args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
       '--force-device-scale-factor=1', '--hide-scrollbars', '--font-render-hinting=none',
@@ -24,6 +25,8 @@ export async function launchBrowser() {
     browser,
     async newPage(log) {
       const page = await browser.newPage();
+      // A page in the background gets no animation frames, and puppeteer's click waits for one:
+      // front(page) before driving a page with the mouse or the keyboard.
       await page.setViewport(VIEWPORT);
       page.errors = [];   // uncaught exceptions in the page: a test expects none
       page.on('pageerror', (e) => { page.errors.push(e.message); log?.(`page error: ${e.message}`); });
