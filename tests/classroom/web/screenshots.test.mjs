@@ -25,8 +25,12 @@ async function snapshot(page, hook) {
 
 function compare(t, name, png) {
   const result = comparePng(png, join(REFERENCE_DIR, `${name}.png`), { outDir: OUT });
-  if (result.updated) t.log(`reference ${name}.png written`);
-  else t.check(result.ok, `${name}: within the tolerance of its reference`, `${(result.share * 100).toFixed(3)}% of the pixels differ (${result.differing}) ${result.message ?? ''}`);
+  if (result.updated) {
+    t.log(`reference ${name}.png written`);
+    return result;
+  }
+  t.log(`${name}: ${result.differing} pixels (${(result.share * 100).toFixed(3)}%) differ from the reference`);
+  t.check(result.ok, `${name}: within the tolerance of its reference`, `${(result.share * 100).toFixed(3)}% of the pixels differ (${result.differing}) ${result.message ?? ''}`);
   return result;
 }
 
@@ -45,7 +49,7 @@ await runTest('screenshots: the student\'s and the teacher\'s view match their r
   const student = await browser.newPage(t.log);
   await openStudent(student, server, room.code, 'gus');
   await waitForObjects(student, GIVEN);
-  await waitFor(student, 'the PIP drawn with its widgets', () => window.c3d.widgets().length > 20 && window.c3d.widgetScreen('sys:point'));
+  await waitFor(student, 'the PIP drawn with its widgets', () => window.c3d.widgets().includes('sys:point') && window.c3d.widgetScreen('sys:point'));
   const studentPng = await snapshot(student, 'c3d');
   // The point P is drawn where the camera projects it (not the background colour).
   const p = await student.evaluate(() => window.c3d.screenOf(window.c3d.samplePoints('P')[0]));

@@ -5,10 +5,12 @@
 import * as THREE from 'three';
 import { vectorFrom, isFiniteNumber } from './poses.js';
 import { PART_TRIANGLES, PART_CLOSED_LOOP } from './geometry_frame.js';
+import { polylineTube } from './polyline_tube.js';
 
 export const POINT_RADIUS = 0.012;   // under the 2.5 cm pick radius: a hit on the sphere picks the point
 const SEGMENT_RADIUS = 0.004;
-const SURFACE_OPACITY = 0.3;
+// Faint enough that a student inside a big cylinder still sees the curves and points on it.
+const SURFACE_OPACITY = 0.2;
 export const RANK_POINT = 0;
 export const RANK_CURVE = 1;
 export const RANK_SURFACE = 2;
@@ -114,8 +116,13 @@ function binaryMeshes(id, geometry, color) {
       buffer.setIndex(new THREE.BufferAttribute(part.indices, 1));
       meshes.push(tagged(new THREE.Mesh(buffer, translucent(color)), id, RANK_SURFACE));
     } else {
-      const LineType = part.kind === PART_CLOSED_LOOP ? THREE.LineLoop : THREE.Line;
-      meshes.push(tagged(new LineType(buffer, lineMaterial(color)), id, RANK_CURVE));
+      const tubeGeometry = polylineTube(part.positions, SEGMENT_RADIUS * 0.75, part.kind === PART_CLOSED_LOOP);
+      if (tubeGeometry) {
+        meshes.push(tagged(new THREE.Mesh(tubeGeometry, solid(color)), id, RANK_CURVE));
+      } else {
+        const LineType = part.kind === PART_CLOSED_LOOP ? THREE.LineLoop : THREE.Line;
+        meshes.push(tagged(new LineType(buffer, lineMaterial(color)), id, RANK_CURVE));
+      }
     }
     if (!anchor) {
       const k = Math.floor(vertices / 2) * 3;

@@ -7,7 +7,7 @@ import { requireFromWeb } from './paths.mjs';
 
 const { PNG } = requireFromWeb('pngjs');
 
-export function comparePng(actualBuffer, referencePath, { channelTolerance = 24, maxShare = 0.004, outDir } = {}) {
+export function comparePng(actualBuffer, referencePath, { channelTolerance = 24, maxShare = 0.001, outDir } = {}) {
   const actual = PNG.sync.read(actualBuffer);
   if (process.env.C3D_UPDATE_REFERENCE === '1' || !existsSync(referencePath)) {
     writeFileSync(referencePath, actualBuffer);
