@@ -51,4 +51,13 @@ await runTest('student: reconnects as the same user after a dropped connection a
   t.check(JSON.stringify(resumed) === '["P"]', 'the restarted room kept fay\'s selection', JSON.stringify(resumed));
   await waitFor(first, 'emil back too', () => window.c3d.state === 'open' && window.c3d.connections >= 2, [], 30000);
   t.check(await first.evaluate(() => window.c3d.user) === 0, 'emil is still user 0');
+
+  // A wrong code is refused (403); the page stops retrying after a few attempts and asks again (last:
+  // the server blocks an address after 20 failed joins a minute).
+  const wrong = await browser.newPage(t.log);
+  await wrong.goto(new URL('/?code=NOT-A-CODE&name=gil', server.url).href, { waitUntil: 'load' });
+  const message = await waitFor(wrong, 'the join form back with a message', () =>
+    !document.querySelector('#join').hidden && window.c3d.state === 'closed' && document.querySelector('.join-message').textContent);
+  t.check(/check the code/.test(message), 'a wrong code brings the join form back, saying so', message);
+  await wrong.close();
 });

@@ -98,6 +98,23 @@ await runTest('student: keys move the pen, a click selects a point', async (t) =
   t.check(fromRig || fromMouse, 'down: the pen 1 cm towards the user', `${JSON.stringify(afterJunk)} (before ${JSON.stringify(penBefore)}, the rig's (-0.01, -0.4, 0.32))`);
   t.log(fromRig ? 'the key moved the rig\'s own pen (the server keeps it apart from the mouse\'s samples)' : 'the key moved the pen from where the mouse left it');
 
+  // The view: a right-drag turns it about a point ahead; the server gets it as the user's hmd pose.
+  const cameraBefore = await page.evaluate(() => window.c3d.camera());
+  await page.mouse.move(480, 200);
+  await page.mouse.down({ button: 'right' });
+  for (let x = 490; x <= 560; x += 10) await page.mouse.move(x, 200);
+  await page.mouse.up({ button: 'right' });
+  const cameraAfter = await page.evaluate(() => window.c3d.camera());
+  t.check(!near(cameraAfter.position, cameraBefore.position, 1e-3), 'the right-drag moved the camera', JSON.stringify(cameraAfter));
+  const hmd = await waitFor(page, 'the server\'s hmd pose at the turned camera', (c) => {
+    const own = window.c3d.users().find((u) => u.index === window.c3d.user);
+    const pos = own?.hmd?.pos;
+    return pos && pos.every((v, k) => Math.abs(v - c.position[k]) < 1e-9) && own.hmd;
+  }, [cameraAfter]);
+  const [qx, qy, qz, qw] = cameraAfter.quaternion;
+  t.check(near(hmd.rot, [qw, qx, qy, qz], 1e-9), 'the hmd rotation is the camera\'s ([w, x, y, z])', JSON.stringify(hmd.rot));
+  t.check(Math.abs(hmd.pos[2] - 0.35) < 1e-9, 'a horizontal drag turns about the world\'s z: the eye height stays', JSON.stringify(hmd.pos));
+
   const sent = await page.evaluate(() => window.c3d.sent);
   t.check(sent > 0 && sent < 500, 'the page sent a sane number of messages', String(sent));
 });

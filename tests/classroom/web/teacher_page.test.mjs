@@ -1,6 +1,9 @@
 // (c) The teacher's page: the token, a room made with the form, the room listed with its task statuses
 // turning correct while a student does the two-cylinder task, the room watched live, and its journal
 // replayed (seeking to the start shows only the given objects, to the end the student's objects too).
+import { existsSync, mkdtempSync, readFileSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { runTest, waitFor } from './lib/harness.mjs';
 import { checkPrerequisites } from './lib/paths.mjs';
 import { startServer } from './lib/server.mjs';
@@ -66,6 +69,16 @@ await runTest('teacher: rooms live, statuses turn correct, watch and replay', as
   t.check(users.some((u) => u.name === 'dora' && u.pen && u.hmd), 'the live view has the student\'s pen and head', JSON.stringify(users));
 
   await teacher.bringToFront();
+  // The journal link downloads the room's SQLite journal (with the token, which a plain link lacks).
+  const downloads = mkdtempSync(join(tmpdir(), 'c3d-downloads-'));
+  const cdp = await teacher.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await teacher.evaluate((room) => [...document.querySelectorAll('#rooms tbody tr')].find((r) => r.dataset.room === room).querySelector('a.download').click(), room);
+  const file = join(downloads, `${room}.sqlite`);
+  const deadline = Date.now() + 15000;
+  while (!(existsSync(file) && statSync(file).size > 0) && Date.now() < deadline) await new Promise((r) => setTimeout(r, 100));   // a file, not page state: polled
+  t.check(existsSync(file) && readFileSync(file).subarray(0, 15).toString() === 'SQLite format 3', 'the journal link downloads ROOM.sqlite, an SQLite file', file);
+
   // The camera through the student's head: the teacher sees what the student sees.
   const dora = users.find((u) => u.name === 'dora');
   await teacher.select('#watch-area select.camera', String(dora.index));

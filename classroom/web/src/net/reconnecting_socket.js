@@ -76,6 +76,7 @@ export class ReconnectingSocket {
 
   close() {
     this.closedByUser = true;
+    this.state = 'closed';
     clearTimeout(this.retryTimer);
     this.socket?.close(1000, 'client closed');
   }
