@@ -59,5 +59,13 @@ await runTest('student: reconnects as the same user after a dropped connection a
   const message = await waitFor(wrong, 'the join form back with a message', () =>
     !document.querySelector('#join').hidden && window.c3d.state === 'closed' && document.querySelector('.join-message').textContent);
   t.check(/check the code/.test(message), 'a wrong code brings the join form back, saying so', message);
+  // The form: the right code and a name join (and the address then carries them for a reload).
+  await wrong.bringToFront();
+  await wrong.evaluate(() => { document.querySelector('#join input[name=code]').value = ''; });
+  await wrong.type('#join input[name=code]', room.code);
+  await wrong.click('#join button[type=submit]');
+  const joined = await waitFor(wrong, 'gil joined through the form', () => window.c3d.state === 'open' && Number.isInteger(window.c3d.user) && { user: window.c3d.user, url: location.search });
+  t.check(joined.user === 2 && joined.url.includes(`code=${encodeURIComponent(room.code)}`) && joined.url.includes('name=gil'),
+    'the form joins gil as user 2; the address carries code and name', JSON.stringify(joined));
   await wrong.close();
 });

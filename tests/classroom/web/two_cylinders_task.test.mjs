@@ -46,6 +46,8 @@ await runTest('student: the two-cylinder task with mouse, keys and PIP, graded f
   t.check(made.curvature_circle?.kind === 'circle', 'curvature_circle made a circle', JSON.stringify(made.curvature_circle));
   t.check(made.curvature_radius?.kind === 'scalar' && Math.abs(made.curvature_radius?.value - 0.4852167) < 1e-4,
     'curvature_radius is 0.4852 m', JSON.stringify(made.curvature_radius?.value));
+  const preview = await page.evaluate(() => document.querySelector('#preview').textContent);
+  t.check(/curvature_radius/.test(preview), 'the page showed the layer\'s preview of the hovered operation', preview);
   const status = await page.evaluate(() => window.c3d.status());
   t.check(/created/.test(status.text) && !status.error, 'the status line says what was created', JSON.stringify(status));
 

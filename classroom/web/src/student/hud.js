@@ -8,6 +8,22 @@ export class Hud {
     this.help = root.querySelector('#help');
     this.tasks = root.querySelector('#tasks');
     this.error = root.querySelector('#error');
+    this.preview = root.querySelector('#preview');
+  }
+
+  /**
+   * The interaction layer's preview of the hovered operation (docs/interaction.md: the object's kind
+   * and whether it is defined, or why it cannot be built from the selection); nothing when it is gone.
+   */
+  setPreview(p) {
+    let text = '';
+    if (p && typeof p.widget === 'string') {
+      const op = typeof p.op === 'string' ? p.op : p.widget;
+      if (typeof p.error === 'string' && p.error) text = `${op}: ${p.error}`;
+      else if (p.defined === false) text = `${op}: ${typeof p.kind === 'string' ? p.kind : ''} undefined${typeof p.reason === 'string' ? `, ${p.reason}` : ''}`;
+      else if (typeof p.kind === 'string') text = `${op} would make a ${p.kind}`;
+    }
+    this.preview.textContent = text ? `preview: ${text}` : '';
   }
 
   setConnection(text, state) {

@@ -78,6 +78,8 @@ function onMessage(message) {
       hud.setHelp(U.helpOf(own));
       app.camera.followServer(U.poseOf(own, 'hmd'));
     }
+  } else if (message?.type === 'preview') {
+    if (message.user === app.user) hud.setPreview(message);
   } else if (message?.type === 'tasks') {
     hud.setTasks(view.tasks);
   } else if (typeof message?.error === 'string') {
