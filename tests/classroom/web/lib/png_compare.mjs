@@ -9,9 +9,17 @@ const { PNG } = requireFromWeb('pngjs');
 
 export function comparePng(actualBuffer, referencePath, { channelTolerance = 24, maxShare = 0.001, outDir } = {}) {
   const actual = PNG.sync.read(actualBuffer);
-  if (process.env.C3D_UPDATE_REFERENCE === '1' || !existsSync(referencePath)) {
+  if (process.env.C3D_UPDATE_REFERENCE === '1') {
     writeFileSync(referencePath, actualBuffer);
     return { updated: true, share: 0, differing: 0 };
+  }
+  if (!existsSync(referencePath)) {
+    // A missing reference fails (a CI run must not bless whatever it draws); the picture is kept.
+    if (outDir) {
+      mkdirSync(outDir, { recursive: true });
+      writeFileSync(join(outDir, referencePath.split('/').pop().replace(/\.png$/, '.actual.png')), actualBuffer);
+    }
+    return { share: 1, differing: -1, ok: false, message: `no reference ${referencePath} (C3D_UPDATE_REFERENCE=1 writes it)` };
   }
   const reference = PNG.sync.read(readFileSync(referencePath));
   if (actual.width !== reference.width || actual.height !== reference.height) {
