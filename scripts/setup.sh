@@ -13,7 +13,7 @@ PACKAGES=(
   libosmesa6-dev libfreetype-dev fonts-dejavu-core     # sim: offscreen renderer and its font
   libopencv-dev libapriltag-dev                        # ar_runtime: camera, calibration, tags
   chromium xvfb xdotool                                # grader's report test, AR window tests (xdotool types keys)
-  libboost1.81-dev                                     # classroom: Boost.Beast (HTTP, WebSocket)
+  libboost1.81-dev openssl                             # classroom: Boost.Beast (HTTP, WebSocket); its TLS test makes a certificate
 )
 # The browser client is built with Node.js and npm; a machine that has them
 # (from any source) keeps its own, else Debian's are installed.

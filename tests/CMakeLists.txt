@@ -113,3 +113,17 @@ if(C3D_BUILD_BENCHMARKS AND TARGET c3d-class)
   target_compile_definitions(c3d_class_load PRIVATE C3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     C3D_CLASS_BINARY="$<TARGET_FILE:c3d-class>")
 endif()
+
+# The classroom's pages in headless Chromium (tests/classroom/web/README.md):
+# plain node scripts that start the real server and drive Debian's Chromium.
+# scripts/setup.sh installs the npm packages and builds the pages first.
+find_program(C3D_NODE node)
+if(C3D_NODE AND TARGET c3d-class)
+  file(GLOB C3D_WEB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/classroom/web/*.test.mjs)
+  foreach(test_file IN LISTS C3D_WEB_TESTS)
+    get_filename_component(stem ${test_file} NAME_WE)
+    add_test(NAME classroom_web_${stem} COMMAND ${C3D_NODE} ${test_file})
+    set_tests_properties(classroom_web_${stem} PROPERTIES TIMEOUT 300 LABELS browser ENVIRONMENT
+      "C3D_CLASS_BINARY=$<TARGET_FILE:c3d-class>;C3D_GRADE_BINARY=$<TARGET_FILE:c3d-grade>;C3D_WEB_ROOT=${CMAKE_SOURCE_DIR}/classroom/web/dist")
+  endforeach()
+endif()

@@ -214,12 +214,14 @@ LatencyStats Classroom::latency() const {
 }
 
 void Classroom::grade_loop() {
-  // Grading replays the room's journal (cost grows with the session), so it
-  // runs here, off the network threads, once a second at most for a room
-  // whose commands changed.
+  // Grading replays the room's journal with the exercise's trials (its cost
+  // grows with the session), so it runs here, off the network threads, for
+  // rooms whose commands changed, and never takes more than a fifth of the
+  // time: after a grading that took d, the next waits max(1 s, 4 d).
   std::unique_lock lock(grade_mu_);
+  auto pause = std::chrono::steady_clock::duration(std::chrono::seconds(1));
   while (!stop_) {
-    grade_cv_.wait_for(lock, std::chrono::seconds(1), [&] { return stop_; });
+    grade_cv_.wait_for(lock, pause, [&] { return stop_; });
     if (stop_) break;
     std::vector<std::shared_ptr<Room>> due;
     {
@@ -234,11 +236,14 @@ void Classroom::grade_loop() {
       }
     }
     lock.unlock();
+    const auto start = std::chrono::steady_clock::now();
     for (const auto& room : due) {
       const auto& ex = exercises_.at(room->config().exercise);
       room->flush_journal();
       room->set_grade(grader::grade_session(*ex, room->config().journal_path));
     }
+    pause = std::max<std::chrono::steady_clock::duration>(std::chrono::seconds(1),
+                                                          4 * (std::chrono::steady_clock::now() - start));
     lock.lock();
   }
 }

@@ -23,6 +23,10 @@ using journal::Sample;
 interaction::InteractionOptions layer_options(std::size_t given) {
   interaction::InteractionOptions o;
   o.first_seq = static_cast<int64_t>(given) + 1;
+  // A drag's moves carry no state hash (the whole construction's hash costs
+  // milliseconds per pen sample, docs/benchmarks.md "Interaction"); the next
+  // other command's hash verifies the state after the drag.
+  o.hash_drag_moves = false;
   return o;
 }
 

@@ -1,14 +1,15 @@
 // The classroom's load benchmark (docs/benchmarks.md "Classroom"): starts
-// `c3d-class serve`, makes a room of the two-cylinder exercise, and connects
-// N students that each send head, pen and PIP samples at H Hz for S seconds
-// in continuous motion, while student 0 drags the point Rx that the cylinder
-// cx passes through (so a surface and the intersection curve on it are
-// remeshed all along). Reports the samples the room journaled against those
+// `c3d-class serve`, makes a room of an exercise (the saddle by default), and
+// connects N students that each send head, pen and PIP samples at H Hz for S
+// seconds in continuous motion, while student 0 presses on the point at
+// --drag (the saddle's middle control point S11) and drags it up and down by
+// 5 cm, so that a surface and the point glued on it change all along. Reports the samples the room journaled against those
 // sent, the server's CPU time, the server's own p50/p99 time from a
 // message's arrival to the construction update it caused being handed to the
 // writers, and the bytes each client received per second.
 //
 //   c3d_class_load [--server BIN] [--students 30] [--hz 90] [--seconds 60]
+//                  [--exercise FILE] [--drag X,Y,Z]
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,7 +40,8 @@ namespace {
 
 struct Options {
   std::string server = C3D_CLASS_BINARY;
-  std::string exercise = std::string(C3D_SOURCE_DIR) + "/recordings/exercises/two-cylinders/exercise.json";
+  std::string exercise = std::string(C3D_SOURCE_DIR) + "/recordings/exercises/saddle/exercise.json";
+  double drag[3] = {0, 0, 0};  // the point student 0 drags (along z)
   int students = 30;
   double hz = 90;
   double seconds = 60;
@@ -123,9 +125,9 @@ class Student : public std::enable_shared_from_this<Student> {
     push({{"t", t}, {"sample", {{"device", "pip"}, {"pos", {-0.35, -0.2 + 0.02 * std::sin(w * t), 0.1}},
                                {"rot", {1, 0, 0, 0}}}}});
     if (index_ == 0) {
-      // Press on Rx (0, -1, 0) and drag it: the cylinder's radius breathes.
-      const double y = -1.0 + 0.08 * std::sin(w * t);
-      push({{"t", t}, {"sample", {{"device", "pen"}, {"pos", {0.0, y, 0.0}}, {"rot", {1, 0, 0, 0}}, {"buttons", 1}}}});
+      // Press on the point and drag it up and down.
+      const double z = o_.drag[2] + 0.05 * std::sin(w * t);
+      push({{"t", t}, {"sample", {{"device", "pen"}, {"pos", {o_.drag[0], o_.drag[1], z}}, {"rot", {1, 0, 0, 0}}, {"buttons", 1}}}});
     } else {
       push({{"t", t}, {"sample", {{"device", "pen"}, {"pos", {0.3 + 0.1 * std::cos(w * t + phase), 0.6, 0.3 + 0.1 * std::sin(w * t + phase)}},
                                  {"rot", {1, 0, 0, 0}}}}});
@@ -173,6 +175,8 @@ int main(int argc, char** argv) {
     else if (a == "--students") o.students = std::stoi(v);
     else if (a == "--hz") o.hz = std::stod(v);
     else if (a == "--seconds") o.seconds = std::stod(v);
+    else if (a == "--exercise") o.exercise = v;
+    else if (a == "--drag" && std::sscanf(v.c_str(), "%lf,%lf,%lf", &o.drag[0], &o.drag[1], &o.drag[2]) == 3) continue;
     else {
       std::cerr << "unknown option " << a << "\n";
       return 2;
@@ -210,8 +214,9 @@ int main(int argc, char** argv) {
     std::cerr << "the server did not start\n";
     return 1;
   }
+  const std::string exercise_id = json::parse(std::ifstream(o.exercise))["exercise"];
   const json room = http_json(port, http::verb::post, "/api/rooms", token,
-                              json{{"name", "load"}, {"exercise", "two-cylinders"}}.dump());
+                              json{{"name", "load"}, {"exercise", exercise_id}}.dump());
   net::io_context ioc;
   std::vector<std::shared_ptr<Student>> students;
   for (int i = 0; i < o.students; ++i) {
@@ -245,6 +250,7 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(data);
   const uint64_t journaled = rooms[0]["samples"].get<uint64_t>();
   const json report{
+      {"exercise", exercise_id},
       {"students", o.students},
       {"hz", o.hz},
       {"seconds", o.seconds},
