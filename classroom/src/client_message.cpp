@@ -38,6 +38,29 @@ std::array<double, N> numbers(const json& j, const char* what) {
   return out;
 }
 
+/// pos and rot of a pose object, checked as a journal checks a sample's.
+void read_pose(const json& s, const char* what, Vec3& pos, std::array<double, 4>& rot) {
+  if (!s.contains("pos")) throw ClassError(std::string("the ") + what + " has no \"pos\"");
+  if (!s.contains("rot")) throw ClassError(std::string("the ") + what + " has no \"rot\"");
+  const auto p = numbers<3>(s["pos"], "\"pos\"");
+  for (double v : p)
+    if (std::abs(v) > kMaxCoordinate) throw ClassError("\"pos\" is more than 1000 m from the origin");
+  pos = Vec3(p[0], p[1], p[2]);
+  rot = numbers<4>(s["rot"], "\"rot\"");
+  const double norm = std::sqrt(rot[0] * rot[0] + rot[1] * rot[1] + rot[2] * rot[2] + rot[3] * rot[3]);
+  if (std::abs(norm - 1.0) > 1e-3)
+    throw ClassError("\"rot\" is not a unit quaternion [w, x, y, z] (its norm is " + std::to_string(norm) + ")");
+}
+
+PlaceMessage place_of(const json& msg) {
+  const json& p = msg["place"];
+  if (!p.is_object()) throw ClassError("\"place\" must be an object");
+  PlaceMessage out;
+  out.t = client_time(msg);
+  read_pose(p, "placement", out.pos, out.rot);
+  return out;
+}
+
 SampleMessage sample_of(const json& msg) {
   const json& s = msg["sample"];
   if (!s.is_object()) throw ClassError("\"sample\" must be an object");
@@ -50,17 +73,7 @@ SampleMessage sample_of(const json& msg) {
   else if (d == "pip") out.device = interaction::DeviceType::Pip;
   else if (d == "hmd") out.device = interaction::DeviceType::Hmd;
   else throw ClassError("unknown device \"" + d.substr(0, 32) + "\" (pen, pip or hmd)");
-  if (!s.contains("pos")) throw ClassError("the sample has no \"pos\"");
-  if (!s.contains("rot")) throw ClassError("the sample has no \"rot\"");
-  const auto p = numbers<3>(s["pos"], "\"pos\"");
-  for (double v : p)
-    if (std::abs(v) > kMaxCoordinate) throw ClassError("\"pos\" is more than 1000 m from the origin");
-  out.pos = Vec3(p[0], p[1], p[2]);
-  out.rot = numbers<4>(s["rot"], "\"rot\"");
-  const double norm = std::sqrt(out.rot[0] * out.rot[0] + out.rot[1] * out.rot[1] +
-                                out.rot[2] * out.rot[2] + out.rot[3] * out.rot[3]);
-  if (std::abs(norm - 1.0) > 1e-3)
-    throw ClassError("\"rot\" is not a unit quaternion [w, x, y, z] (its norm is " + std::to_string(norm) + ")");
+  read_pose(s, "sample", out.pos, out.rot);
   if (const auto b = s.find("buttons"); b != s.end()) {
     if (!b->is_number_integer() || b->get<int64_t>() < 0 || b->get<int64_t>() > 255)
       throw ClassError("\"buttons\" must be an integer bit mask from 0 to 255");
@@ -96,8 +109,9 @@ ClientMessage parse_client_message(std::string_view text) {
   if (!msg.is_object()) throw ClassError("the message must be a JSON object");
   if (msg.contains("sample")) return sample_of(msg);
   if (msg.contains("key")) return key_of(msg);
+  if (msg.contains("place")) return place_of(msg);
   if (msg.contains("ping")) return PingMessage{number(msg["ping"], "\"ping\"")};
-  throw ClassError("unknown message: it has no \"sample\", \"key\" or \"ping\"");
+  throw ClassError("unknown message: it has no \"sample\", \"key\", \"place\" or \"ping\"");
 }
 
 }  // namespace c3d::classroom

@@ -55,6 +55,8 @@ struct Room::Impl {
   std::map<const RoomClient*, std::weak_ptr<RoomClient>> clients;
   std::map<int64_t, std::string> sent_users, sent_pips;  // what clients have, as text
   std::map<int64_t, ordered_json> previews;              // latest preview event per user, unsent
+  std::map<int64_t, int64_t> pen_buttons;                // per user, from the latest pen sample
+  std::map<int64_t, ordered_json> placements;            // per user: {pos, rot}
   std::optional<grader::SessionResult> grade;
   bool grade_unsent = false;
   bool flush_scheduled = false, later_scheduled = false;
@@ -85,6 +87,7 @@ struct Room::Impl {
           using T = std::decay_t<decltype(x)>;
           if constexpr (std::is_same_v<T, Sample>) {
             recorder->record_sample(x);
+            note_sample(x);
             ++samples;
           } else if constexpr (std::is_same_v<T, CommandRecord>) {
             recorder->record_command(x);
@@ -131,6 +134,18 @@ struct Room::Impl {
   /// The whole state to one client: every object, every user and panel, the tasks.
   void send_state(RoomClient& client, const ordered_json& welcome);
   int64_t user_of(const std::string& name) const;
+  ordered_json user_json(const RoomUser& u) const {
+    const auto b = pen_buttons.find(u.user);
+    const auto p = placements.find(u.user);
+    return user_view_json(layer.view(u.user),
+                          UserExtras{u.name, u.connections > 0, b == pen_buttons.end() ? 0 : b->second,
+                                     p == placements.end() ? ordered_json(nullptr) : p->second});
+  }
+  /// Keeps what the users message tells beside the layer's view.
+  void note_sample(const Sample& s) {
+    const auto n = interaction::parse_device_name(s.device);
+    if (n && n->type == interaction::DeviceType::Pen) pen_buttons[n->user] = s.buttons;
+  }
 };
 
 void Room::Impl::apply_given() {
@@ -180,6 +195,7 @@ void Room::Impl::resume() {
       }
     } else if (const auto* s = std::get_if<Sample>(&rec)) {
       ++samples;
+      note_sample(*s);
       if (skip_samples > 0) {
         --skip_samples;
       } else {
@@ -190,6 +206,9 @@ void Room::Impl::resume() {
         const auto name = e->data.value("name", std::string());
         const auto user = e->data.value("user", int64_t{-1});
         if (!name.empty() && user >= 0) users[name] = RoomUser{user, name, 0};
+      } else if (e->key == kPlacementEventKey && e->data.contains("user") && e->data["user"].is_number_integer()) {
+        placements[e->data["user"].get<int64_t>()] = {{"pos", e->data.value("pos", ordered_json())},
+                                                      {"rot", e->data.value("rot", ordered_json())}};
       } else if (e->key == kKeyEventKey) {
         interaction::KeyEvent k;
         k.t = e->t;
@@ -221,7 +240,7 @@ int64_t Room::Impl::user_of(const std::string& name) const {
 std::string Room::Impl::users_message(bool all) {
   ordered_json list = ordered_json::array();
   for (const auto& [name, u] : users) {
-    const std::string t = text(user_view_json(layer.view(u.user), name, u.connections > 0));
+    const std::string t = text(user_json(u));
     auto& sent = sent_users[u.user];
     if (all || sent != t) list.push_back(ordered_json::parse(t));
     sent = t;
@@ -296,6 +315,7 @@ int64_t Room::join(const std::string& name, const std::shared_ptr<RoomClient>& c
               {"user", user},
               {"name", name},
               {"color", v.color},
+              {"placement", m.placements.count(user) ? m.placements[user] : ordered_json(nullptr)},
               {"t", m.now()},
               {"panel",
                {{"half_width", interaction::PanelGeometry::kHalfWidth},
@@ -331,7 +351,7 @@ void Room::Impl::send_state(RoomClient& client, const ordered_json& welcome) {
   }
   ordered_json users = ordered_json::array();
   for (const auto& [name, u] : m.users) {
-    users.push_back(user_view_json(m.layer.view(u.user), name, u.connections > 0));
+    users.push_back(m.user_json(u));
     client.send_text(pip_json(u.user, m.layer.widgets(u.user), m.layer.view(u.user)).dump());
   }
   client.send_text(ordered_json{{"type", "users"}, {"users", std::move(users)}}.dump());
@@ -385,6 +405,13 @@ void Room::handle(int64_t user, ConnectionClock& clock, const ClientMessage& mes
       journal::validate_sample(sample, "the sample");
       m.record(sample);
       m.journal_output(m.layer.feed(sample));
+    } else if (const auto* p = std::get_if<PlaceMessage>(&message)) {
+      const ordered_json pose{{"pos", {p->pos.x(), p->pos.y(), p->pos.z()}},
+                              {"rot", {p->rot[0], p->rot[1], p->rot[2], p->rot[3]}}};
+      ordered_json data{{"user", user}};
+      data.update(pose);
+      m.record(EventRecord{t, kPlacementEventKey, std::move(data)});
+      m.placements[user] = pose;
     } else if (const auto* k = std::get_if<KeyMessage>(&message)) {
       interaction::KeyEvent key{t, user, k->key, k->down};
       m.record(EventRecord{t, kKeyEventKey, {{"user", user}, {"key", k->key}, {"down", k->down}}});

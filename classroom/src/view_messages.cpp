@@ -33,12 +33,14 @@ bool widget_on(const interaction::Widget& w, const interaction::UserView& v) {
 
 }  // namespace
 
-ordered_json user_view_json(const interaction::UserView& v, const std::string& name, bool connected) {
+ordered_json user_view_json(const interaction::UserView& v, const UserExtras& extras) {
   ordered_json u;
   u["user"] = v.user;
-  u["name"] = name;
+  u["name"] = extras.name;
   u["color"] = v.color;
-  u["connected"] = connected;
+  u["connected"] = extras.connected;
+  u["placement"] = extras.placement;
+  u["buttons"] = extras.buttons;
   u["pen"] = pose_json(v.pen);
   u["pip"] = pose_json(v.pip);
   u["hmd"] = pose_json(v.viewpoint);

@@ -209,6 +209,43 @@ TEST(ClassroomRoom, AKilledRoomReopensWithWhatWasCommitted) {
   EXPECT_TRUE(journal::verify_journal(r, journal::VerifyOptions{"class-key"}).intact);
 }
 
+TEST(ClassroomRoom, APlacementIsJournaledShownAndKeptAcrossARestart) {
+  c3d::test::TempDir dir;
+  FakeClock clock;
+  PlaceMessage place;
+  place.t = 3.0;
+  place.pos = Vec3(0.1, -0.2, 0.75);
+  place.rot = {std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
+  {
+    Room room(config_in(dir), {}, clock.fn());
+    auto ann = std::make_shared<CapturingClient>();
+    room.join("ann", ann);
+    ConnectionClock cc;
+    clock.advance(1.0);
+    room.handle(0, cc, place, *ann, clock.now());
+    room.handle(0, cc, pen(3.1, Vec3(0, 0, 0.1), 1), *ann, clock.now());
+    clock.advance(1.0);
+    room.flush();
+    const auto u = ann->last_user(0);
+    EXPECT_EQ(u["placement"]["pos"], json::parse("[0.1,-0.2,0.75]"));
+    EXPECT_EQ(u["buttons"], 1);
+    room.close();
+  }
+  int placements = 0;
+  for (const auto& r : records_of((dir.path() / "r.sqlite").string()))
+    if (const auto* e = std::get_if<journal::EventRecord>(&r); e && e->key == kPlacementEventKey) {
+      ++placements;
+      EXPECT_EQ(e->data["user"], 0);
+      EXPECT_DOUBLE_EQ(e->data["rot"][3].get<double>(), std::sqrt(0.5));
+    }
+  EXPECT_EQ(placements, 1);
+  Room again(config_in(dir), {}, clock.fn());
+  auto ann = std::make_shared<CapturingClient>();
+  again.join("ann", ann);
+  EXPECT_EQ(ann->first("welcome")["placement"]["pos"], json::parse("[0.1,-0.2,0.75]"));
+  again.close();
+}
+
 TEST(ClassroomRoom, ASynthesizedSessionSentThroughARoomGivesItsConstruction) {
   c3d::test::TempDir dir;
   const std::string source = std::string(C3D_SOURCE_DIR) + "/recordings/sessions/synth/curvature_circle_helix.sqlite";

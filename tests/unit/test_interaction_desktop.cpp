@@ -123,4 +123,29 @@ TEST(InteractionDesktop, KeysAloneBuildAPoint) {
   EXPECT_EQ(state_hash(c2), state_hash(c));
 }
 
+TEST(InteractionDesktop, KeysContinueFromWhereTheMouseOrAHeadsetLeftThePen) {
+  Construction c;
+  InteractionLayer layer(c);
+  journal::Sample pen;
+  pen.t = 1.0;
+  pen.device = "pen0";
+  pen.pos = Vec3(0.3, 0.2, 0.1);
+  layer.feed(pen);
+  // The first key: home samples only for the devices not seen (hmd, pip),
+  // then the pen moved one step from where it was.
+  const LayerOutput first = layer.feed_key(KeyEvent{1.1, 0, "right", true});
+  ASSERT_EQ(first.samples.size(), 3u);
+  EXPECT_EQ(first.samples[0].device, "hmd0");
+  EXPECT_EQ(first.samples[1].device, "pip0");
+  EXPECT_EQ(first.samples[2].device, "pen0");
+  EXPECT_NEAR((first.samples[2].pos - Vec3(0.3 + DesktopRig::kStep, 0.2, 0.1)).norm(), 0, 1e-15);
+  // The pen moved by another device again: the next key starts there.
+  pen.t = 1.2;
+  pen.pos = Vec3(-0.1, 0.0, 0.25);
+  layer.feed(pen);
+  const LayerOutput second = layer.feed_key(KeyEvent{1.3, 0, "page_up", true});
+  ASSERT_EQ(second.samples.size(), 1u);
+  EXPECT_NEAR((second.samples[0].pos - Vec3(-0.1, 0.0, 0.25 + DesktopRig::kStep)).norm(), 0, 1e-15);
+}
+
 }  // namespace

@@ -38,6 +38,21 @@ std::vector<journal::Sample> DesktopRig::home_samples(double t) const {
           sample_of(DeviceType::Pen, t)};
 }
 
+void DesktopRig::follow(DeviceType device, const Pose& pose, int64_t buttons) {
+  switch (device) {
+    case DeviceType::Pen:
+      pen_ = pose;
+      buttons_ = buttons;
+      break;
+    case DeviceType::Pip:
+      pip_ = pose;
+      break;
+    case DeviceType::Hmd:
+      hmd_ = pose;
+      break;
+  }
+}
+
 std::vector<journal::Sample> DesktopRig::on_key(const KeyEvent& k) {
   const std::string& key = k.key;
   if (key == "space") {

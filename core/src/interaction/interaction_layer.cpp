@@ -201,6 +201,7 @@ LayerOutput InteractionLayer::feed(const journal::Sample& s) {
   if (!pose) return out;
   m.last_t = s.t;
   detail::UserState& u = m.user(name->user);
+  if (u.rig) u.rig->follow(name->type, *pose, s.buttons);
   switch (name->type) {
     case DeviceType::Pen:
       m.on_pen(out, s.t, u, *pose, s.buttons);
@@ -229,8 +230,18 @@ LayerOutput InteractionLayer::feed_key(const KeyEvent& k) {
   LayerOutput out;
   std::vector<journal::Sample> samples;
   if (!u.rig) {
+    // Devices the user has moved otherwise stay where they are; the others
+    // start at their home poses.
     u.rig.emplace(k.user);
-    samples = u.rig->home_samples(k.t);
+    if (u.pen) u.rig->follow(DeviceType::Pen, *u.pen, u.buttons);
+    if (u.pip) u.rig->follow(DeviceType::Pip, *u.pip, 0);
+    if (u.hmd) u.rig->follow(DeviceType::Hmd, *u.hmd, 0);
+    for (auto& h : u.rig->home_samples(k.t)) {
+      const auto d = parse_device_name(h.device);
+      const bool known = d && ((d->type == DeviceType::Pen && u.pen) || (d->type == DeviceType::Pip && u.pip) ||
+                               (d->type == DeviceType::Hmd && u.hmd));
+      if (!known) samples.push_back(std::move(h));
+    }
   }
   for (auto& s : u.rig->on_key(k)) samples.push_back(std::move(s));
   for (const auto& s : samples) {

@@ -31,12 +31,22 @@ struct KeyMessage {
   bool down = true;
 };
 
+/// A headset's placement of the world (shared/spec/classroom.md "Coordinates
+/// in a headset"): where the user put the world's origin and axes, as the
+/// pose of the world frame in the XR reference space after its y-up to z-up
+/// turn. The client maps its poses with it; the room journals it.
+struct PlaceMessage {
+  double t = 0;
+  Vec3 pos = Vec3::Zero();
+  std::array<double, 4> rot{1, 0, 0, 0};
+};
+
 /// {"ping": n}: answered with {"type": "pong", "n": n, "t": session time}.
 struct PingMessage {
   double n = 0;
 };
 
-using ClientMessage = std::variant<SampleMessage, KeyMessage, PingMessage>;
+using ClientMessage = std::variant<SampleMessage, KeyMessage, PlaceMessage, PingMessage>;
 
 /// Positions beyond this many metres from the origin are refused.
 inline constexpr double kMaxCoordinate = 1000.0;

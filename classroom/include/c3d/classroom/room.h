@@ -69,6 +69,7 @@ inline constexpr std::chrono::milliseconds kViewInterval{33};
 inline constexpr const char* kUserEventKey = "class_user";
 inline constexpr const char* kConnectionEventKey = "class_connection";
 inline constexpr const char* kKeyEventKey = "class_key";
+inline constexpr const char* kPlacementEventKey = "class_placement";
 
 struct RoomUser {
   int64_t user = 0;

@@ -12,9 +12,16 @@
 
 namespace c3d::classroom {
 
-/// One user of the "users" message. `name` and `connected` come from the room.
-nlohmann::ordered_json user_view_json(const interaction::UserView& view, const std::string& name,
-                                      bool connected);
+/// What the room knows of a user besides the interaction layer's view.
+struct UserExtras {
+  std::string name;
+  bool connected = false;
+  int64_t buttons = 0;                      // the pen's, from its latest sample
+  nlohmann::ordered_json placement = nullptr;  // {pos, rot} once the user placed the world
+};
+
+/// One user of the "users" message.
+nlohmann::ordered_json user_view_json(const interaction::UserView& view, const UserExtras& extras);
 
 /// The "pip" message of a user.
 nlohmann::ordered_json pip_json(int64_t user, const std::vector<interaction::Widget>& widgets,

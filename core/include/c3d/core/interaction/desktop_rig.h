@@ -17,7 +17,8 @@
 //   end                 viewpoint moves backwards (kBack along its view direction's opposite)
 //   space               the pen's primary button: down presses, up releases
 // Table 2's "f" has no function in the seed; here it has none either. Any
-// other key is ignored. The world frame is construction.md's (z up); the
+// other key is ignored. The rig follows every sample of its user's devices
+// (InteractionLayer::feed), so keys move a device from its latest pose. The world frame is construction.md's (z up); the
 // user stands on the -y side looking along +y (the seed's "y-axis pointing
 // away from the user").
 #include <cstdint>
@@ -46,6 +47,10 @@ class DesktopRig {
 
   /// Home poses (all three devices) as samples at time t.
   std::vector<journal::Sample> home_samples(double t) const;
+  /// The device's pose (and for the pen its buttons) is now this: a user who
+  /// also moves the devices another way (a mouse, a headset) continues with
+  /// the keys from where they are.
+  void follow(DeviceType device, const Pose& pose, int64_t buttons);
   /// Applies a key; returns a sample of each device the key changed (time k.t).
   std::vector<journal::Sample> on_key(const KeyEvent& k);
 
