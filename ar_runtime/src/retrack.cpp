@@ -83,6 +83,11 @@ TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header,
                                        const std::string& old_path) {
   TrackerOptions t;
   const bool recorded = old_header.fields.contains("tracker");
+  if (!recorded && !options.current_settings) {
+    // Written before the header recorded the tracker: One Euro filters, no search.
+    t.filter_model = FilterModel::OneEuro;
+    t.search_missed = false;
+  }
   if (options.tracker) {
     t = *options.tracker;
   } else if (recorded) {

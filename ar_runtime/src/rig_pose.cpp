@@ -181,6 +181,7 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
     std::sort(pose.tags.begin(), pose.tags.end());
     pose.rms_px = rms;
     pose.from_prior = from_prior;
+    pose.information = pose_information(c.corners, camera, T);
     return pose;
   };
   if (prior)

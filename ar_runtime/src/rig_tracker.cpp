@@ -1,6 +1,12 @@
 #include "c3d/ar_runtime/rig_tracker.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
 #include "c3d/ar_runtime/ar_error.h"
+#include "c3d/ar_runtime/tag_search.h"
 
 namespace c3d::ar {
 
@@ -11,10 +17,64 @@ RigTracker::RigTracker(Rig rig, CameraModel camera, TrackerOptions options)
         return d;
       }()) {
   if (options_.lost_after_frames < 1) throw ArError("lost_after_frames must be at least 1");
-  for (const auto& d : rig_.devices)
-    devices_.emplace(d.name, RigState{RigState::Phase::Unseen, 0,
-                                      PoseFilter(options_.position_filter, options_.rotation_filter)});
-  world_.filter = PoseFilter(options_.position_filter, options_.rotation_filter);
+  if (!(options_.corner_noise_frames >= 1)) throw ArError("corner_noise_frames must be at least 1");
+  auto fresh = [&] {
+    RigState s;
+    s.filter = PoseFilter(options_.position_filter, options_.rotation_filter);
+    s.motion = MotionModelFilter(options_.motion_filter);
+    return s;
+  };
+  for (const auto& d : rig_.devices) devices_.emplace(d.name, fresh());
+  world_ = fresh();
+}
+
+namespace {
+
+/// The pose at time t on the constant-velocity path through two earlier ones.
+Eigen::Isometry3d extrapolate(const std::pair<double, Eigen::Isometry3d>& a, const std::pair<double, Eigen::Isometry3d>& b,
+                              double t) {
+  const double dt = b.first - a.first;
+  if (!(dt > 0)) return b.second;
+  const double s = (t - b.first) / dt;
+  const Eigen::AngleAxisd turn(b.second.linear() * a.second.linear().transpose());
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::AngleAxisd(s * turn.angle(), turn.axis()).toRotationMatrix() * b.second.linear();
+  out.translation() = b.second.translation() + s * (b.second.translation() - a.second.translation());
+  return out;
+}
+
+}  // namespace
+
+void RigTracker::search_missed(const cv::Mat& image, std::vector<TagDetection>& detections, double t) {
+  for (const auto& d : rig_.devices) {
+    const RigState& s = devices_.at(d.name);
+    // Seen in the last frames (not lost), and none of its tags found now.
+    if (s.phase != RigState::Phase::Tracked && s.phase != RigState::Phase::Missing) continue;
+    if (!s.seen) continue;
+    const bool any = std::any_of(detections.begin(), detections.end(), [&](const TagDetection& det) {
+      return std::any_of(d.tags.begin(), d.tags.end(), [&](const RigTag& tag) { return tag.id == det.id; });
+    });
+    if (any) continue;
+    const Eigen::Isometry3d predicted = s.seen_before ? extrapolate(*s.seen_before, *s.seen, t) : s.seen->second;
+    const auto window = predicted_tag_window(d.tags, camera_, predicted);
+    if (!window) continue;
+    if (!search_detector_) {
+      DetectorOptions o = detector_.options();
+      o.quad_decimate = 1.0f;
+      search_detector_.emplace(o);
+    }
+    for (const auto& found : search_tags(image, *window, d.tags, *search_detector_)) detections.push_back(found);
+  }
+  std::sort(detections.begin(), detections.end(), [](const TagDetection& a, const TagDetection& b) {
+    return std::tie(a.id, a.center.x, a.center.y) < std::tie(b.id, b.center.x, b.center.y);
+  });
+}
+
+std::optional<Eigen::Isometry3d> RigTracker::predict(const std::string& device, double t) const {
+  const auto it = devices_.find(device);
+  if (it == devices_.end() || !options_.filter || options_.filter_model != FilterModel::MotionModel) return std::nullopt;
+  if (it->second.phase != RigState::Phase::Tracked && it->second.phase != RigState::Phase::Missing) return std::nullopt;
+  return it->second.motion.predict(t);
 }
 
 TrackedFrame RigTracker::process(const cv::Mat& image, int64_t index, double t) {
@@ -22,7 +82,9 @@ TrackedFrame RigTracker::process(const cv::Mat& image, int64_t index, double t) 
     throw ArError("frame " + std::to_string(index) + " is " + std::to_string(image.cols) + "x" +
                   std::to_string(image.rows) + ", the camera file says " + std::to_string(camera_.width) +
                   "x" + std::to_string(camera_.height) + " (calibrate at the size the camera delivers)");
-  return process_detections(detector_.detect(image), index, t);
+  auto detections = detector_.detect(image);
+  if (options_.search_missed) search_missed(image, detections, t);
+  return process_detections(std::move(detections), index, t);
 }
 
 std::optional<TrackingEvent> RigTracker::update(const std::string& name, RigState& s, bool seen) {
@@ -33,6 +95,8 @@ std::optional<TrackingEvent> RigTracker::update(const std::string& name, RigStat
     if (s.phase == P::Lost) {
       e = TrackingEvent{name, "regained", s.missed};
       s.filter.reset();  // the old pose says nothing about the new one
+      s.motion.reset();
+      s.seen_before.reset();  // its motion then says nothing about its motion now
     }
     s.phase = P::Tracked;
     s.missed = 0;
@@ -51,14 +115,34 @@ std::optional<TrackingEvent> RigTracker::update(const std::string& name, RigStat
   return std::nullopt;
 }
 
-Eigen::Isometry3d RigTracker::smooth(RigState& s, const Eigen::Isometry3d& raw, double t) {
-  return options_.filter ? s.filter.filter(raw, t) : raw;
+Eigen::Isometry3d RigTracker::smooth(RigState& s, const Eigen::Isometry3d& raw, const Matrix6d& covariance, double t) {
+  if (!options_.filter) return raw;
+  if (options_.filter_model == FilterModel::OneEuro) return s.filter.filter(raw, t);
+  return s.motion.filter(raw, covariance, t);
+}
+
+Matrix6d RigTracker::camera_covariance(RigState& s, const RigPose& pose) {
+  const double keep = 1.0 - 1.0 / options_.corner_noise_frames;
+  s.noise_chi2 = keep * s.noise_chi2 + pose.information.chi2;
+  s.noise_dof = keep * s.noise_dof + pose.information.dof;
+  const double sigma2 = s.noise_dof > 0 ? s.noise_chi2 / s.noise_dof : 0.0;
+  // The information is positive definite whenever the pose is determined
+  // (a tag's four corners fix six parameters); a near-singular one (a tag
+  // seen edge on) gives a large covariance, which is what it is.
+  const Eigen::LDLT<Matrix6d> ldlt(pose.information.information);
+  Matrix6d covariance = sigma2 * ldlt.solve(Matrix6d::Identity());
+  if (!covariance.allFinite() || ldlt.info() != Eigen::Success) covariance = Matrix6d::Identity();
+  return 0.5 * (covariance + covariance.transpose());
 }
 
 std::optional<RigPose> RigTracker::estimate(RigState& s, const std::vector<RigTag>& tags,
-                                            const std::vector<TagDetection>& detections) {
+                                            const std::vector<TagDetection>& detections, double t) {
   auto pose = estimate_rig_pose(tags, detections, camera_, options_.pose, s.last_camera_from_rig);
   s.last_camera_from_rig = pose ? std::optional(pose->camera_from_rig) : std::nullopt;
+  if (pose) {
+    s.seen_before = s.seen;
+    s.seen = std::pair{t, pose->camera_from_rig};
+  }
   return pose;
 }
 
@@ -68,7 +152,7 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   out.t = t;
   out.detections = std::move(detections);
 
-  const auto world = estimate(world_, rig_.world, out.detections);
+  const auto world = estimate(world_, rig_.world, out.detections, t);
   out.world_visible = world.has_value();
   if (auto e = update(rig_.camera_device, world_, world.has_value())) out.events.push_back(*e);
   if (world && options_.static_camera) {
@@ -99,7 +183,7 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   } else if (world) {
     const Eigen::Isometry3d raw = world->camera_from_rig.inverse();
     out.raw_world_from_camera = raw;
-    out.world_from_camera = smooth(world_, raw, t);
+    out.world_from_camera = smooth(world_, raw, covariance_of_inverse(camera_covariance(world_, *world), world->camera_from_rig), t);
     held_world_from_camera_ = out.world_from_camera;
     held_raw_ = raw;
   } else if (options_.static_camera && held_world_from_camera_) {
@@ -110,7 +194,7 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   for (const auto& d : rig_.devices) {
     RigState& s = devices_.at(d.name);
     std::optional<RigPose> p;
-    if (out.world_from_camera) p = estimate(s, d.tags, out.detections);
+    if (out.world_from_camera) p = estimate(s, d.tags, out.detections, t);
     else s.last_camera_from_rig.reset();
     if (auto e = update(d.name, s, p.has_value())) out.events.push_back(*e);
     if (!p) continue;
@@ -120,7 +204,8 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
     // filtered camera pose times the device's would make a device at rest
     // follow the camera filter's lag whenever the head turns: 2-3 cm.)
     track.raw_world_from_device = *out.raw_world_from_camera * p->camera_from_rig;
-    track.world_from_device = smooth(s, track.raw_world_from_device, t);
+    track.covariance = world_covariance_of_object(camera_covariance(s, *p), *out.raw_world_from_camera);
+    track.world_from_device = smooth(s, track.raw_world_from_device, track.covariance, t);
     track.tags = p->tags;
     track.rms_px = p->rms_px;
     if (d.button_tag) {

@@ -80,6 +80,21 @@ void read_filter(const Fields& f, const char* key, OneEuroParams& p) {
   }
 }
 
+const char* filter_model_name(FilterModel m) { return m == FilterModel::OneEuro ? "one_euro" : "motion_model"; }
+
+void read_motion_filter(const Fields& f, MotionModelParams& p) {
+  if (const auto* v = f.child("motion_filter")) {
+    const Fields g(*v, f.where("motion_filter"));
+    g.number("still_position_q", p.still_position_q, 0, false, kLarge);
+    g.number("still_rotation_q", p.still_rotation_q, 0, false, kLarge);
+    g.number("moving_position_q", p.moving_position_q, 0, false, kLarge);
+    g.number("moving_rotation_q", p.moving_rotation_q, 0, false, kLarge);
+    g.number("mean_mode_time", p.mean_mode_time, 0, false, kLarge);
+    g.number("initial_speed", p.initial_speed, 0, false, kLarge);
+    g.number("initial_angular_speed", p.initial_angular_speed, 0, false, kLarge);
+  }
+}
+
 }  // namespace
 
 nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& o) {
@@ -89,6 +104,14 @@ nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& o) {
   j["position_filter"] = filter_json(o.position_filter);
   j["rotation_filter"] = filter_json(o.rotation_filter);
   j["lost_after_frames"] = o.lost_after_frames;
+  j["filter_model"] = filter_model_name(o.filter_model);
+  const MotionModelParams& m = o.motion_filter;
+  j["motion_filter"] = {{"still_position_q", m.still_position_q},   {"still_rotation_q", m.still_rotation_q},
+                        {"moving_position_q", m.moving_position_q}, {"moving_rotation_q", m.moving_rotation_q},
+                        {"mean_mode_time", m.mean_mode_time},       {"initial_speed", m.initial_speed},
+                        {"initial_angular_speed", m.initial_angular_speed}};
+  j["corner_noise_frames"] = o.corner_noise_frames;
+  j["search_missed"] = o.search_missed;
   j["pose"] = {{"max_rms_px", limit_json(o.pose.max_rms_px)},
                {"refine", o.pose.refine},
                {"border_margin_px", o.pose.border_margin_px},
@@ -106,12 +129,24 @@ nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& o) {
 
 TrackerOptions tracker_settings_from_json(const nlohmann::ordered_json& j, const std::string& where) {
   TrackerOptions o;
+  // A header without these keys was written by a runtime that had neither:
+  // it was tracked with One Euro filters and no search for missed devices.
+  o.filter_model = FilterModel::OneEuro;
+  o.search_missed = false;
   const Fields f(j, where);
   f.flag("static_camera", o.static_camera);
   f.flag("filter", o.filter);
   read_filter(f, "position_filter", o.position_filter);
   read_filter(f, "rotation_filter", o.rotation_filter);
   f.number("lost_after_frames", o.lost_after_frames, 1, true, 1e6);
+  if (const auto* v = f.child("filter_model")) {
+    if (!v->is_string() || (*v != "one_euro" && *v != "motion_model"))
+      throw ArError(f.where("filter_model") + ": must be \"one_euro\" or \"motion_model\"");
+    o.filter_model = *v == "one_euro" ? FilterModel::OneEuro : FilterModel::MotionModel;
+  }
+  read_motion_filter(f, o.motion_filter);
+  f.number("corner_noise_frames", o.corner_noise_frames, 1, true, 1e6);
+  f.flag("search_missed", o.search_missed);
   if (const auto* v = f.child("pose")) {
     const Fields p(*v, f.where("pose"));
     p.limit("max_rms_px", o.pose.max_rms_px);

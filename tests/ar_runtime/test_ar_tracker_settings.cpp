@@ -18,6 +18,10 @@ TrackerOptions unusual() {
   o.position_filter = {0.7, 12.5, 2.0};
   o.rotation_filter = {0.9, 3.0, 1.5};
   o.lost_after_frames = 7;
+  o.filter_model = FilterModel::OneEuro;
+  o.motion_filter = {2e-6, 3e-4, 4.0, 90.0, 0.25, 1.5, 2.5};
+  o.corner_noise_frames = 12;
+  o.search_missed = false;
   o.pose.max_rms_px = 3.5;
   o.pose.refine = false;
   o.pose.border_margin_px = 4;
@@ -43,6 +47,11 @@ TEST(ArTrackerSettings, EveryFieldRoundTrips) {
   EXPECT_EQ(r.position_filter.beta, 12.5);
   EXPECT_EQ(r.rotation_filter.d_cutoff, 1.5);
   EXPECT_EQ(r.lost_after_frames, 7);
+  EXPECT_EQ(r.filter_model, FilterModel::OneEuro);
+  EXPECT_EQ(r.motion_filter.moving_rotation_q, 90.0);
+  EXPECT_EQ(r.motion_filter.mean_mode_time, 0.25);
+  EXPECT_EQ(r.corner_noise_frames, 12);
+  EXPECT_FALSE(r.search_missed);
   EXPECT_EQ(r.pose.candidate_tags, 3);
   EXPECT_FALSE(r.pose.use_prior);
   EXPECT_EQ(r.pose.outlier_tag_rms_px, 1.25);
@@ -52,14 +61,26 @@ TEST(ArTrackerSettings, EveryFieldRoundTrips) {
 }
 
 TEST(ArTrackerSettings, KeysLeftOutKeepTheirDefaults) {
-  const TrackerOptions defaults;
+  // But for the filter model and the search: a header without them was
+  // written by a runtime with One Euro filters and no search.
+  TrackerOptions defaults;
+  defaults.filter_model = FilterModel::OneEuro;
+  defaults.search_missed = false;
   const TrackerOptions r = tracker_settings_from_json(nlohmann::ordered_json::parse(R"({"static_camera": true})"), "h");
   EXPECT_TRUE(r.static_camera);
+  EXPECT_EQ(r.filter_model, FilterModel::OneEuro);
   auto expected = defaults;
   expected.static_camera = true;
   EXPECT_EQ(tracker_settings_to_json(r).dump(), tracker_settings_to_json(expected).dump());
   EXPECT_EQ(tracker_settings_to_json(tracker_settings_from_json(nlohmann::ordered_json::object(), "h")).dump(),
             tracker_settings_to_json(defaults).dump());
+}
+
+TEST(ArTrackerSettings, TodaysDefaultsAreTheMotionModelWithTheSearch) {
+  const TrackerOptions r = tracker_settings_from_json(tracker_settings_to_json(TrackerOptions{}), "h");
+  EXPECT_EQ(r.filter_model, FilterModel::MotionModel);
+  EXPECT_TRUE(r.search_missed);
+  EXPECT_EQ(tracker_settings_to_json(TrackerOptions{})["filter_model"], "motion_model");
 }
 
 TEST(ArTrackerSettings, UnboundedLimitsAreWrittenAndReadAsNull) {
@@ -89,6 +110,11 @@ TEST(ArTrackerSettings, AWrongValueIsAnErrorNamingItsKey) {
       {R"({"detector": {"max_hamming": 3}})", "h.detector.max_hamming: must be at most 2"},
       {R"({"pose": {"candidate_tags": 4294967297}})", "h.pose.candidate_tags: must be at most 1000"},
       {R"({"position_filter": {"beta": 1e40}})", "h.position_filter.beta: must be at most 1e+09"},
+      {R"({"filter_model": "kalman"})", "h.filter_model: must be \"one_euro\" or \"motion_model\""},
+      {R"({"motion_filter": {"moving_position_q": 0}})", "h.motion_filter.moving_position_q: must be more than 0"},
+      {R"({"motion_filter": {"mean_mode_time": "long"}})", "h.motion_filter.mean_mode_time: must be a number"},
+      {R"({"corner_noise_frames": 0.5})", "h.corner_noise_frames: must be at least 1"},
+      {R"({"search_missed": "yes"})", "h.search_missed: must be true or false"},
   };
   for (const auto& [text, message] : cases) {
     try {

@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 
 #include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/pose_information.h"
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/tag_detector.h"
 
@@ -53,6 +54,9 @@ struct RigPose {
   std::vector<int> tags;   // ids used, ascending
   double rms_px = 0;       // RMS reprojection error over their corners
   bool from_prior = false;  // refined from the prior pose, no candidates computed
+  /// How well the used corners pin camera_from_rig, and the fit's weighted
+  /// residual (pose_information.h): the motion-model filter's measurement noise.
+  PoseInformation information;
 };
 
 /// nullopt when none of `tags` is usable in `detections` (see

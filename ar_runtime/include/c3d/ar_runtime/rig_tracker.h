@@ -1,9 +1,11 @@
 #pragma once
 // Tracking of a rig frame by frame: detections -> the world board's pose
 // (hence the camera's) and each device's pose in the world frame, smoothed
-// by One Euro filters on the frames' own times, with losing and regaining
-// tracked and reported. Nothing reads a clock: the same frames give the same
-// poses and events.
+// on the frames' own times by a motion-model filter (motion_model_filter.h)
+// or, as sessions recorded before it were, One Euro filters, with losing and
+// regaining tracked and reported. A device seen in the last frames and missed
+// in this one is searched for where its motion puts it (tag_search.h).
+// Nothing reads a clock: the same frames give the same poses and events.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -14,6 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/motion_model_filter.h"
 #include "c3d/ar_runtime/one_euro_filter.h"
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/rig_pose.h"
@@ -21,10 +24,24 @@
 
 namespace c3d::ar {
 
+enum class FilterModel {
+  OneEuro,      // one_euro_filter.h: what sessions recorded before the motion model used
+  MotionModel,  // motion_model_filter.h
+};
+
 struct TrackerOptions {
   DetectorOptions detector;
   RigPoseOptions pose;
   bool filter = true;
+  FilterModel filter_model = FilterModel::MotionModel;
+  MotionModelParams motion_filter;
+  /// The corner noise (sigma^2 of pose_information.h) is measured per rig
+  /// from its fits' residuals, pooled over about this many frames
+  /// (exponentially forgotten): the motion model's measurement noise.
+  double corner_noise_frames = 30;
+  /// Search a device seen in the last frames and missing in this one where
+  /// its last motion puts it, at full resolution (tag_search.h).
+  bool search_missed = true;
   /// Position (metres) and rotation (radians) filters. At rest the cutoff is
   /// min_cutoff; beta raises it with speed so that motion is not delayed.
   OneEuroParams position_filter{1.5, 20.0, 1.0};
@@ -48,6 +65,9 @@ struct DeviceTrack {
   double rms_px = 0;
   /// The rig's button marker says pressed (false for a device without one).
   bool button = false;
+  /// The raw pose's covariance over (position, rotation vector) in the world
+  /// frame, from its corners and the measured corner noise.
+  Matrix6d covariance = Matrix6d::Zero();
 };
 
 /// A change of a rig's tracking state.
@@ -83,27 +103,44 @@ class RigTracker {
   const CameraModel& camera() const { return camera_; }
   const TrackerOptions& options() const { return options_; }
   TagDetector& detector() { return detector_; }
+  /// A device's filtered pose carried forward to time t by the motion model
+  /// (for a frame shown later than it was taken); nullopt without the motion
+  /// model or while the device is not tracked.
+  std::optional<Eigen::Isometry3d> predict(const std::string& device, double t) const;
 
  private:
   struct RigState {
     enum class Phase { Unseen, Tracked, Missing, Lost } phase = Phase::Unseen;
     int missed = 0;
-    PoseFilter filter;
+    PoseFilter filter{};
     /// The rig's raw pose in the camera in the previous frame, if it was seen
     /// there: the prior of this frame's pose (rig_pose.h).
     std::optional<Eigen::Isometry3d> last_camera_from_rig = std::nullopt;
+    MotionModelFilter motion;
+    /// The pooled fit residuals (chi2 and degrees of freedom, forgotten
+    /// over corner_noise_frames): sigma^2 = chi2 / dof.
+    double noise_chi2 = 0, noise_dof = 0;
+    /// The last two raw poses in the camera and their times: where to search
+    /// for the rig when a frame misses it.
+    std::optional<std::pair<double, Eigen::Isometry3d>> seen, seen_before;
   };
   /// Advances a rig's state; returns the event it causes, if any.
   std::optional<TrackingEvent> update(const std::string& name, RigState& s, bool seen);
-  Eigen::Isometry3d smooth(RigState& s, const Eigen::Isometry3d& raw, double t);
+  Eigen::Isometry3d smooth(RigState& s, const Eigen::Isometry3d& raw, const Matrix6d& covariance, double t);
+  /// The raw pose's covariance in the camera frame, with the rig's corner
+  /// noise updated by this pose's fit.
+  Matrix6d camera_covariance(RigState& s, const RigPose& pose);
+  /// Adds to `detections` the tags of devices missed by the full-frame search.
+  void search_missed(const cv::Mat& image, std::vector<TagDetection>& detections, double t);
   /// The rig's pose in this frame from the detections, with s's prior.
   std::optional<RigPose> estimate(RigState& s, const std::vector<RigTag>& tags,
-                                  const std::vector<TagDetection>& detections);
+                                  const std::vector<TagDetection>& detections, double t);
 
   Rig rig_;
   CameraModel camera_;
   TrackerOptions options_;
   TagDetector detector_;
+  std::optional<TagDetector> search_detector_;  // full resolution, made on first use
   RigState world_;
   std::map<std::string, RigState> devices_;
   std::optional<Eigen::Isometry3d> held_world_from_camera_, held_raw_;

@@ -12,7 +12,11 @@
 namespace c3d::ar {
 
 /// {"static_camera", "filter", "position_filter": {"min_cutoff", "beta",
-/// "d_cutoff"}, "rotation_filter": {...}, "lost_after_frames", "pose":
+/// "d_cutoff"}, "rotation_filter": {...}, "lost_after_frames", "filter_model"
+/// ("motion_model" or "one_euro"), "motion_filter": {"still_position_q",
+/// "still_rotation_q", "moving_position_q", "moving_rotation_q",
+/// "mean_mode_time", "initial_speed", "initial_angular_speed"},
+/// "corner_noise_frames", "search_missed", "pose":
 /// {"max_rms_px", "refine", "border_margin_px", "outlier_tag_rms_px",
 /// "candidate_tags", "use_prior"}, "detector": {"family", "quad_decimate",
 /// "quad_sigma", "refine_edges", "decode_sharpening", "max_hamming"}}.
@@ -21,7 +25,9 @@ namespace c3d::ar {
 nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& options);
 
 /// The settings of a header's "tracker"; a key left out keeps its default
-/// (journals may come from older runtimes), and a key this runtime does not
+/// (journals may come from older runtimes; but a header without
+/// "filter_model" or "search_missed" was tracked with One Euro filters and
+/// no search, and reads so), and a key this runtime does not
 /// know is ignored (they may come from newer ones). Throws ArError naming
 /// `where` and the key for a wrong type or a value out of its range (a cutoff
 /// that is not positive, lost_after_frames < 1 or > 1e6, max_hamming > 2, ...).

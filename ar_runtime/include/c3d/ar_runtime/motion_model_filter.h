@@ -1,0 +1,101 @@
+#pragma once
+// Smoothing a rig's pose without lag: interacting-multiple-model (IMM)
+// Kalman filters of two models, one for a device at rest (it stays where it
+// is: strong smoothing) and one for a hand moving it (constant velocity with
+// a hand's accelerations: hardly any smoothing, no lag), on the position and,
+// separately, on the rotation (a pen may turn without moving, or move
+// without turning). Each frame the two models' likelihoods of the measured
+// pose say which one holds, so a still pen gets the first and a stroke the
+// second within a frame or two. The rotation is estimated on the manifold: a rotation vector
+// relative to a reference rotation that is moved onto the estimate every
+// frame (an error state), and an angular velocity in the world frame.
+//
+// The measurement noise is the pose's own covariance (pose_information.h:
+// the corners' information scaled by the corner noise measured from the
+// fits), so a tag seen face on is trusted more than one at a grazing angle,
+// and depth less than the image plane. Times come from the frames.
+#include <optional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "c3d/ar_runtime/pose_information.h"
+
+namespace c3d::ar {
+
+struct MotionModelParams {
+  /// The rest model: a random walk of this spectral density, position in
+  /// m^2/s, rotation in rad^2/s. A device put down drifts by less than
+  /// 0.1 mm and 0.01 degree in a second (a pen held still moves more: its
+  /// drift makes the rest model fail and the moving one take over).
+  double still_position_q = 1e-8;
+  double still_rotation_q = 3e-8;
+  /// The moving model: constant velocity with white acceleration of this
+  /// spectral density, position in m^2/s^3, rotation in rad^2/s^3. A hand
+  /// that writes reverses a 0.25 m/s stroke within some 50 ms (10 m/s^2; a
+  /// twist at 5 rad/s within 0.1 s: 50 rad/s^2), q = a^2 * (1/30 s).
+  double moving_position_q = 3.0;
+  double moving_rotation_q = 80.0;
+  /// The expected time a device stays at rest or in motion (seconds): the
+  /// models' switching probability over a frame of dt seconds is dt / this.
+  double mean_mode_time = 0.5;
+  /// The velocity the first pose may have (m/s, rad/s, one standard
+  /// deviation): a hand's range, so the first frames follow a moving device.
+  double initial_speed = 1.0;
+  double initial_angular_speed = 3.0;
+};
+
+/// Two models of one 3-vector (a position, or a rotation vector), at rest
+/// and moving at constant velocity, and their probabilities: one step of the
+/// IMM is predict, then update. The building block of MotionModelFilter,
+/// public for its tests.
+struct RestOrMotionModels {
+  using State = Eigen::Matrix<double, 6, 1>;  // value, rate
+  using Covariance = Eigen::Matrix<double, 6, 6>;
+  State x[2] = {State::Zero(), State::Zero()};
+  Covariance P[2] = {Covariance::Zero(), Covariance::Zero()};
+  double mu[2] = {0.5, 0.5};            // model 0 at rest, model 1 moving
+  double predicted_mu[2] = {0.5, 0.5};  // after the mixing, before the update
+
+  /// Both models at z with that covariance, their rates unknown to `speed` (one sigma).
+  void start(const Eigen::Vector3d& z, const Eigen::Matrix3d& covariance, double speed);
+  /// Mixes the models, then moves each over dt with its process noise q[j]
+  /// (q[0] the rest model's random walk, q[1] the moving model's acceleration).
+  void predict(double dt, const double q[2], double p_switch);
+  /// Corrects each model by a measurement z of covariance R and weighs them by their likelihoods.
+  void update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R);
+  /// Subtracts d from both models' values (a change of reference).
+  void shift(const Eigen::Vector3d& d);
+  State estimate() const;
+  Eigen::Vector3d predicted_value() const;
+};
+
+class MotionModelFilter {
+ public:
+  explicit MotionModelFilter(MotionModelParams params = {}) : params_(params) {}
+
+  /// The filtered pose at t from a measured pose and its covariance over
+  /// (position, rotation vector: a left perturbation in the world frame).
+  /// The first measurement passes unchanged; a time not later than the
+  /// previous one returns the previous estimate.
+  Eigen::Isometry3d filter(const Eigen::Isometry3d& measured, const Matrix6d& covariance, double t);
+  /// The estimate carried forward to time t at its velocities (for a frame
+  /// shown later than it was taken, or a device missed for a frame).
+  std::optional<Eigen::Isometry3d> predict(double t) const;
+  /// The probabilities that the device moves and that it turns.
+  double moving_probability() const { return primed_ ? position_.mu[1] : 0.0; }
+  double turning_probability() const { return primed_ ? rotation_.mu[1] : 0.0; }
+  void reset() { primed_ = false; }
+  bool primed() const { return primed_; }
+
+ private:
+  Eigen::Isometry3d estimate() const;
+
+  MotionModelParams params_;
+  bool primed_ = false;
+  double t_ = 0;
+  Eigen::Matrix3d reference_ = Eigen::Matrix3d::Identity();  // the rotation vectors are relative to it
+  RestOrMotionModels position_, rotation_;
+};
+
+}  // namespace c3d::ar

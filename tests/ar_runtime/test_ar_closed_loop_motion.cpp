@@ -1,0 +1,87 @@
+// The closed loops on continuous motion (motion_loop_support.h): the pen and
+// the PIP keep moving (sinusoids at 5-30 cm/s, strokes at 0.25 m/s blurred by
+// the exposure), through a webcam's lens, noise and JPEG, with rests between
+// and a hand covering the pen for a moment. The journaled poses must be as
+// close to the truth in motion as the raw detections (the filter must not
+// lag), calmer at rest, fast strokes must stay tracked, and nothing wrong
+// may be journaled while the pen is hidden.
+#include "motion_loop_support.h"
+
+#include "c3d/ar_runtime/ar_records.h"
+
+namespace c3d::ar {
+namespace {
+
+using test::median_of;
+using test::MotionPhase;
+using test::p95;
+using test::pooled_jitter_mm;
+
+Rig closed_loop_rig() { return read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json"); }
+
+/// The journaled errors of `device` in `phase` when the same detections are
+/// tracked again with `options` (a re-track: no images).
+std::vector<double> retracked_errors(const Rig& rig, const CameraModel& camera, const TrackerOptions& options,
+                                     const test::MotionScript& script, const std::vector<journal::Record>& journaled,
+                                     const std::string& device, MotionPhase phase, double fps) {
+  RigTracker tracker(rig, camera, options);
+  Construction construction;
+  std::vector<journal::Record> records;
+  ArSession ar(tracker, construction, [&](const journal::Record& r) { records.push_back(r); });
+  for (const auto& r : journaled)
+    if (const auto* e = std::get_if<journal::EventRecord>(&r); e && e->key == "ar_frame") {
+      const auto frame = e->data["frame"].get<int64_t>();
+      ar.process_detections(detections_of(*e), frame, e->t);
+    }
+  std::vector<double> out;
+  for (const auto& s : test::samples_of(records))
+    if (s.device == device && script.phase(s.t) == phase)
+      out.push_back(1000 * (s.pos - script.poses(s.t).at(device).translation()).norm());
+  return out;
+}
+
+TEST(ArClosedLoopMotion, JournaledPosesKeepUpWithMotionAndCalmTheRests) {
+  const Rig rig = closed_loop_rig();
+  const std::pair<double, double> hidden{4.0, 4.25};
+  const test::MotionScript script({{MotionPhase::Rest, 0.0, 0.9},
+                                   {MotionPhase::Sine, 0.9, 1.6},
+                                   {MotionPhase::Rest, 2.5, 0.8},
+                                   {MotionPhase::Strokes, 3.3, 1.5},
+                                   {MotionPhase::Rest, 4.8, 0.5}},
+                                  false, hidden);
+  const double fps = 30;
+  test::MotionFilm film(rig, script);
+  TrackerOptions options;
+  options.static_camera = true;
+  RigTracker tracker(rig, film.camera(), options);
+  const auto r = test::run_motion_loop(rig, script, film, tracker, fps, hidden);
+  test::print_motion_loop("motion loop", r);
+
+  for (const std::string device : {"pen0", "pip0"}) {
+    const auto& sine = r.errors.at(device).at("sine");
+    ASSERT_GT(sine.journaled_mm.size(), 30u) << device;
+    // In motion: the journaled pose within 1.2x the raw detections' error.
+    EXPECT_LE(median_of(sine.journaled_mm), 1.2 * median_of(sine.raw_mm)) << device;
+    EXPECT_LE(p95(sine.journaled_mm), 1.2 * p95(sine.raw_mm)) << device;
+    // At rest: the jitter at most half the raw jitter.
+    EXPECT_LE(pooled_jitter_mm(r.rest_journaled.at(device)), 0.5 * pooled_jitter_mm(r.rest_raw.at(device))) << device;
+  }
+  // Fast strokes stay tracked (the search where the motion puts the pen) and accurate.
+  const auto& strokes = r.errors.at("pen0").at("strokes");
+  EXPECT_GE(strokes.tracked, 0.97 * strokes.in_view) << strokes.tracked << " of " << strokes.in_view;
+  EXPECT_LE(p95(strokes.journaled_mm), 3.0);
+  // Hidden for a moment: no journaled sample more than 10 mm off.
+  EXPECT_LE(r.worst_journaled_after_hidden_mm, 10.0);
+
+  // The same detections through the One Euro filters that sessions used
+  // before: they lag the sinusoid by millimetres.
+  TrackerOptions one_euro = options;
+  one_euro.filter_model = FilterModel::OneEuro;
+  const auto lagging = retracked_errors(rig, film.camera(), one_euro, script, r.journaled, "pen0", MotionPhase::Sine, fps);
+  const auto& pen = r.errors.at("pen0").at("sine");
+  std::printf("motion loop pen0 sine, One Euro: journaled median %.3f p95 %.3f mm\n", median_of(lagging), p95(lagging));
+  EXPECT_GT(median_of(lagging), 2 * median_of(pen.journaled_mm));
+}
+
+}  // namespace
+}  // namespace c3d::ar
