@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <optional>
@@ -49,8 +50,11 @@ struct MotionSegment {
 /// reversing in 0.1 s).
 class MotionScript {
  public:
-  MotionScript(std::vector<MotionSegment> segments, bool moving_camera, std::optional<std::pair<double, double>> hidden)
-      : segments_(std::move(segments)), moving_camera_(moving_camera), hidden_(hidden) {}
+  /// pen_yaw: the pen turned about the vertical from pointing straight
+  /// away (radians): at 0 the camera sees its cube's back tag alone.
+  MotionScript(std::vector<MotionSegment> segments, bool moving_camera, std::optional<std::pair<double, double>> hidden,
+               double pen_yaw = 0)
+      : segments_(std::move(segments)), moving_camera_(moving_camera), hidden_(hidden), yaw_(pen_yaw) {}
 
   double end_time() const { return segments_.back().start + segments_.back().duration; }
   MotionPhase phase(double t) const {
@@ -74,7 +78,7 @@ class MotionScript {
     pen.translation() = Vec3(-0.1, -0.2, 0.06) +
                         Vec3(0.04 * std::sin(2 * M_PI * 0.7 * s) + k, 0.03 * std::sin(2 * M_PI * 0.5 * s + 1.0),
                              0.015 * std::sin(2 * M_PI * 1.2 * s));
-    pen.linear() = (Eigen::AngleAxisd(M_PI / 2 + 0.14 * std::sin(2 * M_PI * 0.4 * s), Vec3::UnitZ()) *
+    pen.linear() = (Eigen::AngleAxisd(M_PI / 2 + yaw_ + 0.14 * std::sin(2 * M_PI * 0.4 * s), Vec3::UnitZ()) *
                     Eigen::AngleAxisd(20 * M_PI / 180, Vec3::UnitY()))
                        .toRotationMatrix();
     Eigen::Isometry3d pip = Eigen::Isometry3d::Identity();
@@ -121,6 +125,7 @@ class MotionScript {
   std::vector<MotionSegment> segments_;
   bool moving_camera_;
   std::optional<std::pair<double, double>> hidden_;
+  double yaw_;
 };
 
 struct MotionLoopOptions {
@@ -273,6 +278,17 @@ inline MotionLoopResult run_motion_loop(const Rig& rig, const MotionScript& scri
           }
       }
       if (raw && !hidden_now) ++e.tracked;
+      if (std::getenv("C3D_MOTION_TRACE") && device == "pen0") {
+        std::printf("trace t %.3f %s hidden %d raw %s", t, label.c_str(), hidden_now ? 1 : 0,
+                    raw ? std::to_string(1000 * (raw->translation() - pose.translation()).norm()).c_str() : "-");
+        for (const auto& d : outcome.tracked.devices)
+          if (d.device == device) {
+            std::printf(" tags");
+            for (int id : d.tags) std::printf(" %d", id);
+            std::printf(" rms %.2f", d.rms_px);
+          }
+        std::printf("\n");
+      }
       if (raw) {
         e.raw_mm.push_back(1000 * (raw->translation() - pose.translation()).norm());
         e.raw_deg.push_back(angle_deg(raw->linear(), pose.linear()));

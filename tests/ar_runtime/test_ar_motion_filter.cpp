@@ -66,7 +66,7 @@ TEST(ArMotionFilter, ConstantVelocityIsFollowedWithoutLag) {
   EXPECT_GT(f.moving_probability(), 0.95);
   EXPECT_GT(f.turning_probability(), 0.95);
   // The prediction carries the motion on.
-  const auto ahead = f.predict(4.0 + 0.05);
+  const auto ahead = f.predict(119 / 30.0 + 0.05);
   ASSERT_TRUE(ahead.has_value());
   EXPECT_NEAR(ahead->translation().x(), 0.2 * (119 / 30.0 + 0.05), 1e-5);
 }
