@@ -88,5 +88,25 @@ TEST(ArClosedLoopMotion, JournaledPosesKeepUpWithMotionAndCalmTheRests) {
   EXPECT_GT(median_of(lagging), 2 * median_of(pen.journaled_mm));
 }
 
+TEST(ArClosedLoopMotion, AHeadCameraThatKeepsMovingIsFollowedWithoutLag) {
+  // The camera on the head: it sways by 1-2 cm with the pen and the PIP's
+  // motion and rests with them; every device's world pose goes through its
+  // raw pose, and the journaled hmd0 must keep up as the devices do.
+  const Rig rig = closed_loop_rig();
+  const test::MotionScript script({{MotionPhase::Rest, 0.0, 0.9}, {MotionPhase::Sine, 0.9, 1.6}, {MotionPhase::Rest, 2.5, 0.8}},
+                                  true, std::nullopt);
+  test::MotionFilm film(rig, script);
+  RigTracker tracker(rig, film.camera(), TrackerOptions{});
+  const auto r = test::run_motion_loop(rig, script, film, tracker, 30, std::nullopt);
+  test::print_motion_loop("head loop", r);
+  for (const std::string device : {rig.camera_device, std::string("pen0"), std::string("pip0")}) {
+    const auto& sine = r.errors.at(device).at("sine");
+    ASSERT_GT(sine.journaled_mm.size(), 30u) << device;
+    EXPECT_LE(median_of(sine.journaled_mm), 1.2 * median_of(sine.raw_mm)) << device;
+    EXPECT_LE(p95(sine.journaled_mm), 1.2 * p95(sine.raw_mm)) << device;
+    EXPECT_LE(pooled_jitter_mm(r.rest_journaled.at(device)), 0.5 * pooled_jitter_mm(r.rest_raw.at(device))) << device;
+  }
+}
+
 }  // namespace
 }  // namespace c3d::ar

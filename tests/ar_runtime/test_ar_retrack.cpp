@@ -292,10 +292,16 @@ TEST(ArRetrack, CurrentTrackerSettingsKeepOnlyTheRecordedSetup) {
   EXPECT_FALSE(b.filter);
   current.filter = true;  // and a flag still wins
   EXPECT_TRUE(retrack_tracker_options(old, current, "old.sqlite").filter);
-  // A header without settings: the defaults.
+  // A header without settings: the defaults, but for the filter and the
+  // search, which a runtime that did not record its settings did not have.
   const journal::SessionHeader older = ar_session_header(test::example_rig(), test::test_camera(), "test");
+  TrackerOptions then = defaults;
+  then.filter_model = FilterModel::OneEuro;
+  then.search_missed = false;
   EXPECT_EQ(tracker_settings_to_json(retrack_tracker_options(older, as_recorded, "older.sqlite")).dump(),
-            tracker_settings_to_json(defaults).dump());
+            tracker_settings_to_json(then).dump());
+  // Asked for today's tracker, it gets the motion model.
+  EXPECT_EQ(retrack_tracker_options(older, current, "older.sqlite").filter_model, FilterModel::MotionModel);
 }
 
 /// A journal with an AR header and these records, written in-process.
@@ -322,9 +328,10 @@ TEST(ArRetrack, TheWindowButtonIsCarriedOverFromTheOldPenSamples) {
   }
   TempDir dir;
   {
+    const TrackerOptions options;  // recorded in the header, as a run does
     journal::Recorder rec(std::make_unique<journal::SqliteJournalWriter>(dir / "old.sqlite"),
-                          ar_session_header(s.rig, s.cam, "window test"));
-    RigTracker tracker(s.rig, s.cam);
+                          ar_session_header(s.rig, s.cam, "window test", &options));
+    RigTracker tracker(s.rig, s.cam, options);
     Construction c;
     ArSession session(tracker, c, [&](const journal::Record& r) { rec.record(r); });
     for (std::size_t i = 0; i < frames.size(); ++i) {

@@ -145,11 +145,12 @@ void BM_DetectorWrapper(benchmark::State& state) {
 // The tracker without detection: poses, filters and states from the moving
 // view's detections, frame after frame (what BM_TrackerFrame adds to
 // BM_DetectorWrapper). Third argument: with the prior (1) or candidates every
-// frame (0).
+// frame (0); fourth: the motion-model filter (1, the default) or One Euro (0).
 void BM_TrackDetections(benchmark::State& state) {
   Scene s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), kFrames);
   TrackerOptions options;
   options.pose.use_prior = state.range(2) != 0;
+  options.filter_model = state.range(3) != 0 ? FilterModel::MotionModel : FilterModel::OneEuro;
   RigTracker tracker(s.rig, s.cam, options);
   std::vector<std::vector<TagDetection>> detections;
   for (const auto& f : s.frames) detections.push_back(tracker.detector().detect(f));
@@ -207,7 +208,7 @@ BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Unit(bench
 BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerOverRawPaired)->Args({640, 480, 1})->Args({640, 480, 0})->Args({1280, 720, 1})->Args({1280, 720, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DetectorWrapper)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TrackDetections)->Args({640, 480, 1})->Args({640, 480, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_TrackDetections)->Args({640, 480, 1, 1})->Args({640, 480, 0, 1})->Args({640, 480, 1, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_RigPoses)->Args({640, 480, 1})->Args({640, 480, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
 // Argument: the overlay's MSAA samples (1, the runtime's default, or 4).
 BENCHMARK(BM_EndToEnd640)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
