@@ -183,7 +183,8 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   } else if (world) {
     const Eigen::Isometry3d raw = world->camera_from_rig.inverse();
     out.raw_world_from_camera = raw;
-    out.world_from_camera = smooth(world_, raw, covariance_of_inverse(camera_covariance(world_, *world), world->camera_from_rig), t);
+    out.camera_covariance = covariance_of_inverse(camera_covariance(world_, *world), world->camera_from_rig);
+    out.world_from_camera = smooth(world_, raw, out.camera_covariance, t);
     held_world_from_camera_ = out.world_from_camera;
     held_raw_ = raw;
   } else if (options_.static_camera && held_world_from_camera_) {

@@ -278,6 +278,12 @@ inline MotionLoopResult run_motion_loop(const Rig& rig, const MotionScript& scri
           }
       }
       if (raw && !hidden_now) ++e.tracked;
+      if (std::getenv("C3D_MOTION_TRACE") && is_camera && raw)
+        std::printf("trace camera t %.3f %s raw %.3f mm, sigma %.3f %.3f %.3f mm\n", t, label.c_str(),
+                    1000 * (raw->translation() - pose.translation()).norm(),
+                    1000 * std::sqrt(outcome.tracked.camera_covariance(0, 0)),
+                    1000 * std::sqrt(outcome.tracked.camera_covariance(1, 1)),
+                    1000 * std::sqrt(outcome.tracked.camera_covariance(2, 2)));
       if (std::getenv("C3D_MOTION_TRACE") && device == "pen0") {
         std::printf("trace t %.3f %s hidden %d raw %s", t, label.c_str(), hidden_now ? 1 : 0,
                     raw ? std::to_string(1000 * (raw->translation() - pose.translation()).norm()).c_str() : "-");

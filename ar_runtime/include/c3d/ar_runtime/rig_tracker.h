@@ -86,6 +86,9 @@ struct TrackedFrame {
   std::optional<Eigen::Isometry3d> world_from_camera;
   std::optional<Eigen::Isometry3d> raw_world_from_camera;
   bool world_visible = false;  // the board was seen in this frame (not held)
+  /// The raw camera pose's covariance over (position, rotation vector) in the
+  /// world frame, while the board is seen and the camera moves.
+  Matrix6d camera_covariance = Matrix6d::Zero();
   std::vector<DeviceTrack> devices;  // in the rig's device order
   std::vector<TrackingEvent> events;
 };
