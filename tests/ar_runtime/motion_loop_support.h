@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <map>
 #include <optional>
@@ -278,23 +277,6 @@ inline MotionLoopResult run_motion_loop(const Rig& rig, const MotionScript& scri
           }
       }
       if (raw && !hidden_now) ++e.tracked;
-      if (std::getenv("C3D_MOTION_TRACE") && is_camera && raw)
-        std::printf("trace camera t %.3f %s raw %.3f mm, sigma %.3f %.3f %.3f mm\n", t, label.c_str(),
-                    1000 * (raw->translation() - pose.translation()).norm(),
-                    1000 * std::sqrt(outcome.tracked.camera_covariance(0, 0)),
-                    1000 * std::sqrt(outcome.tracked.camera_covariance(1, 1)),
-                    1000 * std::sqrt(outcome.tracked.camera_covariance(2, 2)));
-      if (std::getenv("C3D_MOTION_TRACE") && device == "pen0") {
-        std::printf("trace t %.3f %s hidden %d raw %s", t, label.c_str(), hidden_now ? 1 : 0,
-                    raw ? std::to_string(1000 * (raw->translation() - pose.translation()).norm()).c_str() : "-");
-        for (const auto& d : outcome.tracked.devices)
-          if (d.device == device) {
-            std::printf(" tags");
-            for (int id : d.tags) std::printf(" %d", id);
-            std::printf(" rms %.2f", d.rms_px);
-          }
-        std::printf("\n");
-      }
       if (raw) {
         e.raw_mm.push_back(1000 * (raw->translation() - pose.translation()).norm());
         e.raw_deg.push_back(angle_deg(raw->linear(), pose.linear()));
