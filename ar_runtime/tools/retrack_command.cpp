@@ -43,8 +43,8 @@ void add_retrack_command(CLI::App& app) {
   auto* fixed = cmd->add_flag("--static-camera", a->static_camera,
                               "The camera stood still (on the table); default: as the old header's tracker says");
   cmd->add_flag("--moving-camera", a->moving_camera, "The camera moved (on the head)")->excludes(fixed);
-  auto* unfiltered = cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing; default: as the old header says");
-  cmd->add_flag("--filter", a->filter, "One Euro smoothing")->excludes(unfiltered);
+  auto* unfiltered = cmd->add_flag("--no-filter", a->no_filter, "No smoothing; default: as the old header says");
+  cmd->add_flag("--filter", a->filter, "Smoothing by the filter the settings name (the old header's, One Euro for a header without one; --current-tracker: the motion model)")->excludes(unfiltered);
   cmd->add_flag("--current-tracker", a->current_tracker,
                 "This runtime's tracker settings instead of the old header's (its camera mode and filter switch kept)");
   cmd->callback([a] { set_exit_code(retrack(*a)); });
