@@ -11,6 +11,10 @@ find_package(Threads REQUIRED)
 file(GLOB C3D_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/geometry/*.cpp src/ops/*.cpp src/journal/*.cpp
      src/interaction/*.cpp)
 c3d_add_library(core SOURCES ${C3D_CORE_SOURCES})
+# Only the file that names recorders knows the version, so a new version
+# recompiles one file.
+set_source_files_properties(src/journal/recording_provenance.cpp PROPERTIES
+  COMPILE_DEFINITIONS C3D_VERSION="${PROJECT_VERSION}")
 target_include_directories(c3d_core SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(c3d_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -65,6 +65,8 @@ if(TARGET c3d_sim_render)
 endif()
 if(TARGET c3d_grader)
   c3d_add_module_tests(c3d_grader_tests grader/*.cpp LIBS c3d::grader TOOLS c3d-grade)
+  # The integrity tests forge journals with raw SQL (journal_test_support.h's RawDb).
+  target_include_directories(c3d_grader_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 endif()
 if(TARGET c3d_ar_runtime)
   c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp LIBS c3d::ar_runtime TOOLS c3d-ar c3d-grade)

@@ -83,13 +83,17 @@ struct Journal {
     if (path.empty()) return;
     for (const auto& [key, value] : options.header_extra.items()) header.fields[key] = value;
     if (!options.session.given.empty()) header.fields["given"] = options.session.given;
+    if (options.provenance) options.provenance->to_header(header);
     if (std::filesystem::exists(path)) throw ArError("journal " + path + " exists (a journal is never overwritten)");
+    journal::SqliteJournalOptions store;
+    store.key = options.key;
     if (in_order) {
-      writer = std::make_unique<journal::SqliteJournalWriter>(path);
+      writer = std::make_unique<journal::SqliteJournalWriter>(path, store);
       writer->write_header(header);
       checkpoints = std::make_unique<journal::CheckpointMaker>();
     } else {
-      recorder = std::make_unique<journal::Recorder>(std::make_unique<journal::SqliteJournalWriter>(path), header);
+      recorder = std::make_unique<journal::Recorder>(std::make_unique<journal::SqliteJournalWriter>(path, store),
+                                                     header);
     }
   }
   RecordSink sink() {

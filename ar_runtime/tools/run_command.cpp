@@ -1,3 +1,6 @@
+#include <unistd.h>
+
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -5,6 +8,8 @@
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/ar_runner.h"
 #include "c3d/ar_runtime/exercise_start.h"
+#include "c3d/core/journal/key_file.h"
+#include "c3d/core/journal/recording_provenance.h"
 
 namespace c3d::ar::tools {
 namespace {
@@ -12,11 +17,32 @@ namespace {
 struct RunArgs {
   int camera = -1;
   std::string camera_url, video, images, calib, rig, record, out, video_out, save_camera, keys, exercise, student;
+  std::string key_file, place, start_time;
   bool desktop = false, show = false, no_latency = false, static_camera = false, no_filter = false;
   double fps = 30;
   int64_t max_frames = -1;
   int width = 0, height = 0;
 };
+
+/// This machine's name: where a session was recorded unless --place says.
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "unknown machine";
+  return name;
+}
+
+/// The header's provenance: read once here, the live front end, so that the
+/// session itself never reads a clock.
+journal::RecordingProvenance provenance_of(const RunArgs& a) {
+  journal::RecordingProvenance p;
+  p.recorder = journal::recorder_name("c3d-ar run");
+  p.place = a.place.empty() ? host_name() : a.place;
+  if (!a.student.empty()) p.student = a.student;
+  p.start_time = a.start_time.empty() ? journal::format_utc_time(std::chrono::system_clock::now()) : a.start_time;
+  if (!journal::is_utc_time(p.start_time))
+    throw ArError("--start-time '" + p.start_time + "' is not an ISO 8601 UTC time such as 2026-12-18T11:52:13Z");
+  return p;
+}
 
 int run(const RunArgs& a) {
   try {
@@ -37,6 +63,10 @@ int run(const RunArgs& a) {
       o.header_extra["exercise"] = start.exercise;
     }
     if (!a.student.empty()) o.header_extra["student"] = a.student;
+    if (!a.record.empty()) o.provenance = provenance_of(a);
+    // A missing key file is an error, never a new key: a journal signed with
+    // a key the teacher does not hold would be refused by the grader.
+    if (!a.key_file.empty()) o.key = journal::read_key_file(a.key_file);
     Construction construction;
     RunSummary s;
     if (a.desktop) {
@@ -87,6 +117,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--record", a->record, "Journal the session to a new SQLite file");
   cmd->add_option("--exercise", a->exercise, "Start from this exercise's given objects (exercise.md); c3d-grade grades the journal");
   cmd->add_option("--student", a->student, "The student's name in the journal's header");
+  cmd->add_option("--key-file", a->key_file,
+                  "Sign the journal with the class key in this file (c3d-grade --key-file checks it)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--place", a->place, "The room or machine named in the journal's header (default: the host name)");
+  cmd->add_option("--start-time", a->start_time,
+                  "The recording's start in the header, ISO 8601 UTC (default: now; for reproducible journals)");
   cmd->add_option("--save-camera", a->save_camera, "The camera frames as a video beside the journal (.avi/.mkv/.mp4)");
   cmd->add_flag("--show", a->show, "Show the overlay in a window (space: pen button, mouse: pen button, q/Esc: quit)");
   cmd->add_option("--out", a->out, "Write the overlay frames as PNG files into DIR");

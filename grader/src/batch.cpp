@@ -43,7 +43,9 @@ std::vector<SessionResult> grade_batch(const PreparedExercise& exercise, const s
   std::mutex progress_mutex;
   auto work = [&] {
     for (std::size_t i = next++; i < sessions.size(); i = next++) {
-      results[i] = grade_session(exercise, sessions[i], options.limits, finals ? &(*finals)[i] : nullptr);
+      results[i] = options.key ? grade_verified_session(exercise, sessions[i], *options.key, options.limits,
+                                                        finals ? &(*finals)[i] : nullptr)
+                               : grade_session(exercise, sessions[i], options.limits, finals ? &(*finals)[i] : nullptr);
       if (options.progress) {
         std::lock_guard lock(progress_mutex);
         options.progress(++done, sessions.size());

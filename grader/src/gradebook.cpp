@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include "gradebook_verification.h"
+
 namespace c3d::grader {
 
 namespace {
@@ -121,6 +123,7 @@ Gradebook::Gradebook(const std::string& path) {
     if (!empty && id != kApplicationId) throw GradebookError(path + ": not a c3d gradebook");
     exec(db_, "PRAGMA foreign_keys = ON");
     exec(db_, kSchema);
+    create_verification_table(db_);
     if (empty) {
       exec(db_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
       exec(db_, ("INSERT INTO schema_version VALUES (" + std::to_string(kGradebookVersion) + ")").c_str());
@@ -157,6 +160,7 @@ int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& 
           .bind(6, static_cast<int64_t>(r.graded)).bind(7, r.error).bind(8, r.score).bind(9, r.max_score)
           .bind(10, static_cast<int64_t>(r.commands)).bind(11, static_cast<int64_t>(r.work)).run();
       const int64_t attempt = sqlite3_last_insert_rowid(db_);
+      record_verification(db_, attempt, r.verification);
       for (std::size_t i = 0; i < r.tasks.size(); ++i) {
         const auto& x = r.tasks[i];
         t.bind(1, attempt).bind(2, static_cast<int64_t>(i)).bind(3, x.name).bind(4, std::string(status_name(x.status)))
@@ -203,6 +207,9 @@ std::vector<GradebookEntry> Gradebook::overview() const {
     g.score = s.real(7);
     g.max_score = s.real(8);
     g.attempts = static_cast<int>(s.integer(10));
+    const StoredVerification v = verification_of(db_, s.integer(9));
+    g.verification = v.status;
+    g.verification_message = v.message;
     t.bind(1, s.integer(9));
     while (t.step()) {
       g.tasks.emplace_back(t.text(0), t.text(1));

@@ -10,6 +10,18 @@
 
 namespace c3d::grader {
 
+namespace {
+
+/// Beside the student: how the attempt's session was verified, if it was.
+std::string stored_verification_html(const GradebookEntry& e) {
+  if (e.verification.empty() || e.verification == "not checked") return "";
+  return " <span class=\"" + std::string(e.verification == "verified" ? "correct" : "wrong") + "\" title=\"" +
+         html_escape(e.verification_message) + "\">" +
+         html_escape(e.verification == "verified" ? "signed: verified" : "NOT VERIFIED: " + e.verification) + "</span>";
+}
+
+}  // namespace
+
 void write_gradebook_report(const std::string& gradebook_path, const std::string& dir) {
   const Gradebook book(gradebook_path);
   const auto entries = book.overview();
@@ -25,7 +37,7 @@ void write_gradebook_report(const std::string& gradebook_path, const std::string
       o << "<h2>" << html_escape(e.title) << " <code>" << html_escape(e.exercise) << "</code></h2>\n"
         << "<table class=\"exercise\"><tr><th>student</th><th>score</th><th>tasks</th><th>attempts</th><th>grading</th></tr>\n";
     }
-    o << "<tr><td>" << html_escape(e.student) << "</td><td>" << short_number(e.score) << " / " << short_number(e.max_score)
+    o << "<tr><td>" << html_escape(e.student) << stored_verification_html(e) << "</td><td>" << short_number(e.score) << " / " << short_number(e.max_score)
       << "</td><td>";
     if (!e.graded) o << "not graded: " << html_escape(e.error);
     else {

@@ -6,6 +6,7 @@
 
 #include "c3d/grader/result_output.h"
 #include "html_text.h"
+#include "integrity_html.h"
 #include "picture.h"
 
 namespace c3d::grader {
@@ -69,7 +70,8 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
   index << "</tr>\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    index << "<tr><td><a href=\"" << page_name(r.student, i) << ".html\">" << html_escape(r.student) << "</a></td><td>"
+    index << "<tr><td><a href=\"" << page_name(r.student, i) << ".html\">" << html_escape(r.student) << "</a>"
+          << integrity_marks_html(results, i, options.copies) << "</td><td>"
           << short_number(r.score) << " / " << short_number(r.max_score) << "</td>";
     if (!r.graded) {
       index << "<td colspan=\"" << ex.tasks.size() << "\" class=\"missing\">not graded: " << html_escape(r.error)
@@ -79,7 +81,7 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
     }
     index << "</tr>\n";
   }
-  index << "</table>\n" << html_page_end();
+  index << "</table>\n" << integrity_section_html(results, options.copies) << html_page_end();
   write_text(fs::path(dir) / "index.html", index.str());
 
   // One page per student.
@@ -92,6 +94,7 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
       << html_escape(r.student) << "</h1>\n<p>" << html_escape(ex.title) << ": " << short_number(r.score) << " / "
       << short_number(r.max_score) << " points. Session <code>" << html_escape(r.path) << "</code>, " << r.commands
       << " commands.</p>\n";
+    p << student_integrity_html(results, i, options.copies);
     if (!r.graded) p << "<p class=\"wrong\">This session could not be graded: " << html_escape(r.error) << "</p>\n";
     for (const auto& w : r.warnings) p << "<p>Warning: " << html_escape(w) << "</p>\n";
     p << "<table id=\"tasks\"><tr><th>task</th><th>status</th><th>object</th><th>error</th><th>trials</th>"

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "c3d/grader/verification_output.h"
+
 namespace c3d::grader {
 
 namespace {
@@ -77,6 +79,7 @@ nlohmann::ordered_json session_to_json(const SessionResult& s) {
   j["work"] = s.work;
   j["digest"] = s.session_digest;
   j["warnings"] = s.warnings;
+  j["verification"] = verification_to_json(s.verification);
   nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
   for (const auto& t : s.tasks) tasks.push_back(task_to_json(t));
   j["tasks"] = std::move(tasks);
@@ -99,7 +102,8 @@ nlohmann::ordered_json results_to_json(const Exercise& ex, const std::vector<Ses
                   {"correct", count_status(results, TaskStatus::Correct)},
                   {"static", count_status(results, TaskStatus::Static)},
                   {"wrong", count_status(results, TaskStatus::Wrong)},
-                  {"missing", count_status(results, TaskStatus::Missing)}};
+                  {"missing", count_status(results, TaskStatus::Missing)},
+                  {"signatures", signatures_to_json(results)}};
   return j;
 }
 
@@ -152,6 +156,8 @@ std::string results_to_text(const Exercise& ex, const std::vector<SessionResult>
   for (const auto& r : results) {
     o << "\n" << r.student << "  " << short_number(r.score) << " / " << short_number(r.max_score) << "  (" << r.path
       << ")\n";
+    if (const std::string mark = verification_mark(r.verification); !mark.empty())
+      o << "  " << mark << (r.verification.verified() ? ": " + r.verification.message : "") << "\n";
     if (!r.graded) {
       o << "  NOT GRADED: " << r.error << "\n";
       continue;
@@ -179,7 +185,7 @@ std::string results_to_text(const Exercise& ex, const std::vector<SessionResult>
     << " static, " << count_status(results, TaskStatus::Wrong) << " wrong, " << count_status(results, TaskStatus::Missing)
     << " missing";
   if (broken) o << "; " << broken << " session" << (broken == 1 ? "" : "s") << " not graded";
-  o << "\n";
+  o << "\n" << signatures_summary(results) << "\n";
   return o.str();
 }
 

@@ -75,16 +75,6 @@ nlohmann::json without_attributes(nlohmann::json c) {
   return c;
 }
 
-std::string file_digest(const std::string& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec || size > kMaxSessionFileBytes) return "";
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return sha256_hex(s.str());
-}
-
 struct Candidate {
   std::string id;
   std::optional<Value> value;  // in the given position
@@ -439,6 +429,16 @@ class SessionGrader {
 
 }  // namespace
 
+std::string session_file_digest(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxSessionFileBytes) return "";
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return sha256_hex(s.str());
+}
+
 SessionResult grade_session(const PreparedExercise& prep, const std::string& path, const GradeLimits& limits,
                             std::shared_ptr<Construction>* final_state) {
   SessionResult r;
@@ -446,7 +446,7 @@ SessionResult grade_session(const PreparedExercise& prep, const std::string& pat
   r.student = std::filesystem::path(path).stem().string();
   r.max_score = prep.exercise.max_score();
   try {
-    r.session_digest = file_digest(path);
+    r.session_digest = session_file_digest(path);
     auto reader = journal::open_journal_reader(path);
     const auto header = reader->header();
     if (auto it = header.fields.find("student"); it != header.fields.end() && it->is_string() && !it->get<std::string>().empty())
@@ -465,19 +465,22 @@ SessionResult grade_session(const PreparedExercise& prep, const std::string& pat
     r.graded = false;
     r.error = e.what();
   }
-  if (!r.graded) {
-    r.score = 0;
-    r.tasks.clear();
-    for (const Task& task : prep.exercise.tasks) {
-      TaskResult t;
-      t.name = task.name;
-      t.points = task.points;
-      t.status = TaskStatus::Missing;
-      t.note = "the session could not be graded: " + r.error;
-      r.tasks.push_back(std::move(t));
-    }
-  }
+  if (!r.graded) mark_not_graded(prep.exercise, r);
   return r;
+}
+
+void mark_not_graded(const Exercise& exercise, SessionResult& r) {
+  r.graded = false;
+  r.score = 0;
+  r.tasks.clear();
+  for (const Task& task : exercise.tasks) {
+    TaskResult t;
+    t.name = task.name;
+    t.points = task.points;
+    t.status = TaskStatus::Missing;
+    t.note = "the session could not be graded: " + r.error;
+    r.tasks.push_back(std::move(t));
+  }
 }
 
 }  // namespace c3d::grader

@@ -1,10 +1,12 @@
 // c3d-grade: grades a class's sessions against an exercise (docs/grader.md).
 //   c3d-grade EXERCISE.json SESSION... [--json F] [--junit F] [--db F] [--report DIR] [--require-correct]
+//             [--key-file F [--require-signed]]
 //   c3d-grade report GRADEBOOK.sqlite -o DIR
 //   c3d-grade selftest EXERCISE.json [--dir DIR]
 //   c3d-grade make-session EXERCISE.json ANSWER.jsonl --student NAME -o SESSION
 // Exit: 0 grading ran; 1 --require-correct and a task not correct, or an
-// output could not be written; 2 a bad exercise or usage.
+// output could not be written; 2 a bad exercise or usage; 3 --require-signed
+// and a session did not verify under the class key.
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,9 +18,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "c3d/core/journal/key_file.h"
 #include "c3d/core/scene_reader.h"
 #include "c3d/grader/batch.h"
 #include "c3d/grader/command_session.h"
+#include "c3d/grader/copy_detection.h"
 #include "c3d/grader/gradebook.h"
 #include "c3d/grader/html_report.h"
 #include "c3d/grader/place_by_eye.h"
@@ -54,9 +58,9 @@ int parse_error(CLI::App& app, const CLI::ParseError& e) {
 
 int grade_main(int argc, char** argv) {
   CLI::App app{"c3d-grade: grade sessions against an exercise (docs/grader.md)"};
-  std::string exercise_path, json_path, junit_path, db_path, report_dir;
+  std::string exercise_path, json_path, junit_path, db_path, report_dir, key_file;
   std::vector<std::string> session_args;
-  bool require_correct = false, quiet = false, no_pictures = false;
+  bool require_correct = false, quiet = false, no_pictures = false, require_signed = false;
   int threads = 2;
   app.add_option("exercise", exercise_path, "exercise file (JSON)")->required();
   app.add_option("sessions", session_args, "session files (.jsonl, .sqlite) or folders of them")->required();
@@ -66,6 +70,10 @@ int grade_main(int argc, char** argv) {
   app.add_option("--report", report_dir, "write the HTML report into this folder");
   app.add_option("--threads", threads, "sessions graded in parallel")->check(CLI::Range(1, 64));
   app.add_flag("--require-correct", require_correct, "exit 1 unless every task of every session is correct");
+  auto* key_option = app.add_option("--key-file", key_file,
+                                    "the class key: grade only sessions signed with it by a recorder (docs/grader.md)");
+  app.add_flag("--require-signed", require_signed, "exit 3 unless every session verifies under the class key")
+      ->needs(key_option);
   app.add_flag("--quiet", quiet, "no summary on standard output");
   app.add_flag("--no-pictures", no_pictures, "report without rendered pictures");
   app.footer("Subcommands: c3d-grade report GRADEBOOK -o DIR | selftest EXERCISE.json | make-session ...");
@@ -88,12 +96,27 @@ int grade_main(int argc, char** argv) {
   }
   BatchOptions options;
   options.threads = threads;
+  if (!key_file.empty()) {
+    try {
+      options.key = c3d::journal::read_key_file(key_file);
+    } catch (const c3d::Error& e) {
+      std::cerr << "c3d-grade: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (isatty(STDERR_FILENO)) options.progress = progress_bar;
   std::vector<std::shared_ptr<c3d::Construction>> finals;
   const auto results = grade_batch(prep, sessions, options, report_dir.empty() ? nullptr : &finals);
-  if (!quiet) std::cout << results_to_text(prep.exercise, results);
+  std::vector<SessionFingerprint> fingerprints;
+  for (const auto& s : sessions) fingerprints.push_back(fingerprint_session(s, prep.exercise));
+  const std::vector<CopyFinding> copies = find_copies(fingerprints);
+  if (!quiet) std::cout << results_to_text(prep.exercise, results) << copies_to_text(fingerprints, copies);
   bool ok = true;
-  if (!json_path.empty()) ok &= write_file(json_path, results_to_json(prep.exercise, results).dump(2) + "\n");
+  if (!json_path.empty()) {
+    auto j = results_to_json(prep.exercise, results);
+    j["copies"] = copies_to_json(fingerprints, copies);
+    ok &= write_file(json_path, j.dump(2) + "\n");
+  }
   if (!junit_path.empty()) ok &= write_file(junit_path, results_to_junit(prep.exercise, results));
   try {
     if (!db_path.empty()) {
@@ -104,6 +127,7 @@ int grade_main(int argc, char** argv) {
     if (!report_dir.empty()) {
       ReportOptions ro;
       ro.pictures = !no_pictures;
+      ro.copies = copies;
       write_html_report(report_dir, prep, results, finals, ro);
       if (!quiet) std::cout << "report: " << report_dir << "/index.html\n";
     }
@@ -112,6 +136,9 @@ int grade_main(int argc, char** argv) {
     ok = false;
   }
   if (!ok) return 1;
+  if (require_signed)
+    for (const auto& r : results)
+      if (!r.verification.verified()) return 3;
   if (require_correct)
     for (const auto& r : results)
       if (!r.all_correct()) return 1;

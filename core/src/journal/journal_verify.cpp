@@ -114,7 +114,8 @@ VerifyReport verify_journal(const SqliteJournalReader& reader, const VerifyOptio
   }
   if (bad) return fail(bad, why);
 
-  if (mark < marks.size())
+  rep.cut = mark < marks.size();
+  if (rep.cut)
     return fail(rep.records, "the chain says " + std::to_string(marks.back().records) +
                                  " records were written but the journal holds " +
                                  std::to_string(rep.records) + ": records were removed from the end");

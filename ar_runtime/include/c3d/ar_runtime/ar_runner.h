@@ -19,6 +19,7 @@
 #include "c3d/ar_runtime/overlay.h"
 #include "c3d/ar_runtime/rig.h"
 #include "c3d/ar_runtime/rig_tracker.h"
+#include "c3d/core/journal/recording_provenance.h"
 
 namespace c3d::ar {
 
@@ -38,6 +39,12 @@ struct RunOptions {
   /// More header fields (session.md's "student" and "exercise"); with
   /// session.given set, the header's "given" lists those commands too.
   nlohmann::ordered_json header_extra = nlohmann::ordered_json::object();
+  /// The class key: the journal's chain is HMAC-SHA256 under it (signed), so
+  /// that only a holder of the key could have written it (docs/journal.md).
+  std::optional<std::string> key;
+  /// Who records, where, for whom and since when, written into the header
+  /// (after header_extra) and so covered by the chain.
+  std::optional<journal::RecordingProvenance> provenance;
 };
 
 struct RunSummary {

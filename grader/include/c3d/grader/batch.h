@@ -3,6 +3,7 @@
 // .jsonl / .sqlite files, sorted by name), graded in parallel, results in the
 // order of the files whatever the threads do.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,15 @@ std::vector<std::string> collect_sessions(const std::vector<std::string>& argume
 struct BatchOptions {
   int threads = 2;
   GradeLimits limits;
+  /// The class key: only sessions that verify under it are graded
+  /// (session_verification.h); without it nothing is checked.
+  std::optional<std::string> key;
   /// Called (from any thread, serialized) after each session with the count done.
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
-/// `finals`, when given, receives each student's construction in the given
+/// With a key, a session that does not verify is not graded (graded = false,
+/// the error saying why). `finals`, when given, receives each student's construction in the given
 /// position (null for a session that was not graded), for the report's pictures.
 std::vector<SessionResult> grade_batch(const PreparedExercise& exercise, const std::vector<std::string>& sessions,
                                        const BatchOptions& options = {},

@@ -33,6 +33,9 @@ struct GradebookEntry {
   double score = 0, max_score = 0;
   std::vector<std::pair<std::string, std::string>> tasks;  // name, status
   std::vector<std::string> notes;                          // per task
+  /// How the session was verified (session_verification.h's names; "" for
+  /// an attempt recorded before the gradebook kept it) and why.
+  std::string verification, verification_message;
 };
 
 class Gradebook {

@@ -54,4 +54,19 @@ SessionResult grade_session(const PreparedExercise& exercise, const std::string&
                             const GradeLimits& limits = {},
                             std::shared_ptr<Construction>* final_state = nullptr);
 
+/// Grades the session only when it verifies under the class key
+/// (session_verification.h); otherwise graded = false with the reason, and
+/// the student named as the header claims. The result carries the verification.
+SessionResult grade_verified_session(const PreparedExercise& exercise, const std::string& path,
+                                     const std::string& key, const GradeLimits& limits = {},
+                                     std::shared_ptr<Construction>* final_state = nullptr);
+
+/// SHA-256 of the file's bytes, hexadecimal ("" for a file beyond the
+/// grader's size bound or unreadable).
+std::string session_file_digest(const std::string& path);
+
+/// A result that could not be graded: score 0, every task missing with
+/// `r.error` as its note.
+void mark_not_graded(const Exercise& exercise, SessionResult& r);
+
 }  // namespace c3d::grader

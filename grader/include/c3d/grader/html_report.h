@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "c3d/core/construction.h"
+#include "c3d/grader/copy_detection.h"
 #include "c3d/grader/grading.h"
 
 namespace c3d::grader {
@@ -17,6 +18,9 @@ namespace c3d::grader {
 struct ReportOptions {
   bool pictures = true;  // PNGs through the renderer
   int picture_width = 640, picture_height = 480;
+  /// Pairs of sessions that share beyond chance (positions in the results),
+  /// shown beside the students and listed under the class table.
+  std::vector<CopyFinding> copies;
 };
 
 /// Writes the report; `finals` as grade_batch gives them. Throws c3d::Error

@@ -24,6 +24,7 @@ struct VerifyReport {
   std::size_t verified = 0;  // records whose digest matched, from the first
   std::optional<std::size_t> first_bad_record;
   std::optional<int64_t> bad_checkpoint;  // seq of the first checkpoint that does not match
+  bool cut = false;          // records were removed from the end while the chain still counts them
   std::string message;       // one sentence
 };
 
