@@ -30,9 +30,10 @@ class ArSignedSessions : public ::testing::Test {
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "class.key") << kKey << "\n";
+    // A walk that never comes back to a cell: enough moving samples for the
+    // copy detection to compare (it keeps one window of 8 samples in 4).
     test::KeyScript s;
-    for (int i = 0; i < 4; ++i) s.key("right");
-    s.key("up");
+    for (int i = 0; i < 160; ++i) s.key(i % 4 < 2 ? "right" : i % 4 == 2 ? "up" : "page_up");
     s.click();
     std::ofstream(dir / "keys.jsonl") << s.jsonl();
   }

@@ -110,8 +110,9 @@ TEST_F(SessionVerificationTest, ASessionSignedWithAnotherKeyIsRefusedAsSuch) {
   const auto v = verify(path);
   EXPECT_EQ(v.status, VerificationStatus::OtherKey) << v.message;
   EXPECT_NE(v.message.find("another key"), std::string::npos);
-  EXPECT_EQ(key_fits_links(journal::SqliteJournalReader(path), test::kOtherKey), true);
-  EXPECT_EQ(key_fits_links(journal::SqliteJournalReader(path), test::kClassKey), false);
+  const journal::SqliteJournalReader reader(path);
+  EXPECT_TRUE(key_fits_links(reader, test::kOtherKey) == true);
+  EXPECT_TRUE(key_fits_links(reader, test::kClassKey) == false);
 }
 
 TEST_F(SessionVerificationTest, ASplicedPairOfSignedSessionsIsRefusedWhereTheSecondBegins) {
