@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "c3d/core/journal/journal_open.h"
+#include "c3d/core/journal/record_digest.h"
 #include "c3d/grader/grading.h"
 
 namespace c3d::grader {
@@ -165,6 +166,7 @@ std::string seconds(double s) {
 std::string describe(const CopyFinding& f) {
   std::vector<std::string> parts;
   if (f.identical_file) parts.push_back("identical files");
+  else if (f.identical_records) parts.push_back("identical records, times included (the same session re-stored or renamed)");
   if (f.shared_windows > 0)
     parts.push_back(std::to_string(f.shared_windows) + " of " + std::to_string(f.windows) + " sample windows (" +
                     percent(f.shared_windows, f.windows) + ")" +
@@ -195,7 +197,13 @@ SessionFingerprint fingerprint_session(const std::string& path, const Exercise& 
     const std::size_t sampling = std::max<std::size_t>(options.window_sampling, 1);
     std::map<std::string, std::deque<journal::Sample>, std::less<>> recent;
     std::vector<SessionFingerprint::Window> windows;
+    Fnv records;
+    std::string bytes;
     reader->for_each(0, [&](std::size_t, const journal::Record& r) {
+      bytes.clear();
+      journal::append_canonical(bytes, r);
+      records.bytes(bytes.data(), bytes.size());
+      ++fp.records;
       if (const auto* s = std::get_if<journal::Sample>(&r)) {
         auto& w = recent[s->device];
         w.push_back(*s);
@@ -218,6 +226,7 @@ SessionFingerprint fingerprint_session(const std::string& path, const Exercise& 
       }
       return true;
     });
+    fp.records_digest = records.value();
     // Sorted by hash, each hash once (its earliest window), for the merge.
     std::stable_sort(windows.begin(), windows.end(), [](const auto& a, const auto& b) { return a.hash < b.hash; });
     windows.erase(std::unique(windows.begin(), windows.end(), [](const auto& a, const auto& b) { return a.hash == b.hash; }),
@@ -228,6 +237,7 @@ SessionFingerprint fingerprint_session(const std::string& path, const Exercise& 
     fp.windows.clear();
     fp.commands.clear();
     fp.telling_numbers = 0;
+    fp.records = 0;
   }
   return fp;
 }
@@ -243,6 +253,7 @@ std::vector<CopyFinding> find_copies(const std::vector<SessionFingerprint>& sess
       f.first = i;
       f.second = j;
       f.identical_file = !a.file_digest.empty() && a.file_digest == b.file_digest;
+      f.identical_records = a.records > 0 && a.records == b.records && a.records_digest == b.records_digest;
       f.windows = std::min(a.windows.size(), b.windows.size());
       const SampleShare samples = share_samples(a, b);
       const bool samples_shared =
@@ -253,7 +264,7 @@ std::vector<CopyFinding> find_copies(const std::vector<SessionFingerprint>& sess
       const bool commands_shared =
           commands.numbers >= options.min_shared_numbers &&
           static_cast<double>(commands.numbers) >= options.min_shared_number_fraction * static_cast<double>(f.numbers);
-      if (!f.identical_file && !samples_shared && !commands_shared) continue;
+      if (!f.identical_file && !f.identical_records && !samples_shared && !commands_shared) continue;
       f.shared_windows = samples.shared;
       f.time_shift = samples.shift;
       f.shared_commands = commands.commands;
@@ -274,6 +285,7 @@ nlohmann::ordered_json copies_to_json(const std::vector<SessionFingerprint>& ses
     j["sessions"] = {sessions[f.first].path, sessions[f.second].path};
     j["students"] = {sessions[f.first].student, sessions[f.second].student};
     j["identical_file"] = f.identical_file;
+    j["identical_records"] = f.identical_records;
     j["samples"] = {{"shared_windows", f.shared_windows}, {"windows", f.windows}};
     if (f.time_shift) j["samples"]["time_shift"] = *f.time_shift;
     j["commands"] = {{"shared", f.shared_commands}, {"shared_numbers", f.shared_numbers},

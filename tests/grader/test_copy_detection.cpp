@@ -162,11 +162,43 @@ TEST(CopyDetection, TypedRoundValuesAndTheGivenCommandsTellNothing) {
   const Exercise ex = parse_exercise(test::helix_exercise_json());
   // Both type the exercise's own numbers: agreement by intent.
   const std::vector<std::array<double, 3>> same{{0.1, 0.2, 0}, {0.25, 0, 0.5}, {1, 2, 3}, {0.3, 0.3, 0.3}};
+  auto bob = typed_answer(same);
+  std::swap(bob[0], bob[1]);  // typed in another order: not the same records
   const auto fp = fingerprints({test::make_session(dir, ex, "ann", typed_answer(same)),
-                                test::make_session(dir, ex, "bob", typed_answer(same))},
+                                test::make_session(dir, ex, "bob", bob)},
                                ex);
   EXPECT_EQ(fp[0].telling_numbers, 0u);
   EXPECT_TRUE(find_copies(fp).empty());
+}
+
+TEST(CopyDetection, TheSameRecordsInAnotherStoreUnderAnotherNameAreFlagged) {
+  // A typed session with no telling number, re-imported as a journal and renamed.
+  test::TempDir dir;
+  const Exercise ex = parse_exercise(test::helix_exercise_json());
+  const std::vector<std::string> answer{R"({"op": "tangent", "id": "t", "curve": "h", "point": "P"})"};
+  const std::string ann = test::make_session(dir, ex, "ann", answer);
+  const std::string eve = dir.file("eve.sqlite");
+  {
+    const auto from = journal::open_journal_reader(ann);
+    journal::SessionHeader h = from->header();
+    h.fields["student"] = "eve";
+    journal::SqliteJournalWriter w(eve);
+    w.write_header(h);
+    from->for_each(0, [&](std::size_t, const journal::Record& r) {
+      w.append(r);
+      return true;
+    });
+    w.close();
+  }
+  const std::string bob = test::make_session(dir, ex, "bob", {R"({"op": "tangent", "id": "u", "curve": "h", "point": "P"})"});
+  const auto fp = fingerprints({ann, bob, eve}, ex);
+  const auto copies = find_copies(fp);
+  ASSERT_EQ(copies.size(), 1u);
+  EXPECT_EQ(copies[0].first, 0u);
+  EXPECT_EQ(copies[0].second, 2u);
+  EXPECT_FALSE(copies[0].identical_file);
+  EXPECT_TRUE(copies[0].identical_records);
+  EXPECT_NE(copies[0].description.find("identical records"), std::string::npos);
 }
 
 TEST(CopyDetection, AnUnreadableSessionIsComparedWithNothing) {

@@ -1,6 +1,6 @@
 #pragma once
 // Sessions of one exercise that share more than chance allows
-// (docs/grader.md "Copies"): the same file under another name, the same
+// (docs/grader.md "Copies"): the same file or records under another name, the same
 // tracker samples (also replayed with a shifted clock), or the same commands
 // with their numbers rounded. Two students who build the same construction
 // share its operations, but not their pens' samples nor, to a millimetre, the
@@ -36,6 +36,10 @@ struct CopyOptions {
 struct SessionFingerprint {
   std::string path, student;
   std::string file_digest;  // SHA-256 of the file
+  /// Of every record's canonical bytes (times included), not the header: the
+  /// same session in another store (re-imported) or under another name.
+  uint64_t records_digest = 0;
+  std::size_t records = 0;
   struct Window {
     uint64_t hash = 0;
     double t = 0;  // time of its first sample
@@ -60,6 +64,7 @@ SessionFingerprint fingerprint_session(const std::string& path, const Exercise& 
 struct CopyFinding {
   std::size_t first = 0, second = 0;  // positions in the list given to find_copies, first < second
   bool identical_file = false;
+  bool identical_records = false;  // every record the same, times included (the header aside)
   std::size_t shared_windows = 0, windows = 0;  // windows: the smaller session's count
   /// The second session's clock minus the first's over the shared samples
   /// (their median), when it is not zero: a replay with a shifted clock.
