@@ -106,7 +106,8 @@ TEST_F(ArSignedSessions, WithoutAKeyTheJournalIsUnsignedButNamesItsProvenanceAnd
   EXPECT_NE(missing.out.find("no.key"), std::string::npos) << missing.out;
   EXPECT_FALSE(fs::exists(dir / "never.sqlite"));
   EXPECT_FALSE(fs::exists(dir / "no.key"));  // never made: a new key would sign what no grader accepts
-  const auto bad_time = record("never.sqlite", "--start-time yesterday");
+  const auto bad_time = test::run_tool(test::kArTool + " run --desktop --keys " + (dir / "keys.jsonl").string() +
+                                       " --start-time yesterday --record " + (dir / "never.sqlite").string());
   EXPECT_NE(bad_time.code, 0);
   EXPECT_NE(bad_time.out.find("--start-time 'yesterday'"), std::string::npos) << bad_time.out;
 }
