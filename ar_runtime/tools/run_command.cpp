@@ -63,7 +63,11 @@ int run(const RunArgs& a) {
       o.header_extra["exercise"] = start.exercise;
     }
     if (!a.student.empty()) o.header_extra["student"] = a.student;
-    if (!a.record.empty()) o.provenance = provenance_of(a);
+    // A live run reads its clock once for the start time; a run on a file
+    // (video, images, a key file) journals the same bytes every time, so it
+    // names its provenance only when --start-time gives the time.
+    const bool live = a.camera >= 0 || !a.camera_url.empty() || (a.desktop && a.keys.empty());
+    if (!a.record.empty() && (live || !a.start_time.empty())) o.provenance = provenance_of(a);
     // A missing key file is an error, never a new key: a journal signed with
     // a key the teacher does not hold would be refused by the grader.
     if (!a.key_file.empty()) o.key = journal::read_key_file(a.key_file);
@@ -122,7 +126,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--place", a->place, "The room or machine named in the journal's header (default: the host name)");
   cmd->add_option("--start-time", a->start_time,
-                  "The recording's start in the header, ISO 8601 UTC (default: now; for reproducible journals)");
+                  "The recording's start in the header, ISO 8601 UTC (default: now for a live run; a run on a file "
+                  "names its provenance only with it)");
   cmd->add_option("--save-camera", a->save_camera, "The camera frames as a video beside the journal (.avi/.mkv/.mp4)");
   cmd->add_flag("--show", a->show, "Show the overlay in a window (space: pen button, mouse: pen button, q/Esc: quit)");
   cmd->add_option("--out", a->out, "Write the overlay frames as PNG files into DIR");

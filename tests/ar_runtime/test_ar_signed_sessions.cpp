@@ -101,6 +101,15 @@ TEST_F(ArSignedSessions, WithoutAKeyTheJournalIsUnsignedButNamesItsProvenanceAnd
   EXPECT_EQ(g.code, 0) << g.out;
   EXPECT_NE(g.out.find("NOT VERIFIED: not signed"), std::string::npos) << g.out;
 
+  // A key file's run without --start-time names no provenance: its journal
+  // is the same bytes on every run, and no clock is read.
+  ASSERT_EQ(test::run_tool(test::kArTool + " run --desktop --keys " + (dir / "keys.jsonl").string() + " --record " +
+                           (dir / "untimed.sqlite").string())
+                .code,
+            0);
+  EXPECT_FALSE(journal::RecordingProvenance::from_header(
+      journal::SqliteJournalReader((dir / "untimed.sqlite").string()).header()));
+
   const auto missing = record("never.sqlite", "--key-file " + (dir / "no.key").string());
   EXPECT_NE(missing.code, 0);
   EXPECT_NE(missing.out.find("no.key"), std::string::npos) << missing.out;
