@@ -10,7 +10,6 @@ target_link_libraries(c3d_classroom
   PUBLIC c3d::core c3d::grader
   PRIVATE c3d::sim_render Boost::headers OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 target_compile_definitions(c3d_classroom PRIVATE
-  C3D_VERSION="${PROJECT_VERSION}"
   C3D_WEB_ROOT="${CMAKE_SOURCE_DIR}/classroom/web/dist")
 
 find_package(CLI11 REQUIRED)
