@@ -20,5 +20,6 @@ target_link_libraries(c3d_core
 
 find_package(CLI11 REQUIRED)
 c3d_add_executable(c3d tools/c3d_main.cpp tools/eval_command.cpp tools/export_command.cpp
-                       tools/replay_command.cpp tools/journal_command.cpp)
+                       tools/replay_command.cpp tools/journal_command.cpp
+                       tools/ops_command.cpp)
 target_link_libraries(c3d PRIVATE c3d::core CLI11::CLI11)

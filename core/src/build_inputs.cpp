@@ -16,6 +16,7 @@ bool BuildInputs::has(std::string_view field) const {
 const FieldValue& BuildInputs::raw(std::string_view field) const {
   const int i = op_.field_index(field);
   if (i < 0) missing(field);
+  if (std::holds_alternative<std::monostate>(fields_[i])) return op_.fields[i].default_value;
   return fields_[i];
 }
 
@@ -64,12 +65,7 @@ double BuildInputs::number(std::string_view field) const {
   missing(field);
 }
 
-double BuildInputs::number_or(std::string_view field, double fallback) const {
-  return has(field) ? number(field) : fallback;
-}
-
-int64_t BuildInputs::integer_or(std::string_view field, int64_t fallback) const {
-  if (!has(field)) return fallback;
+int64_t BuildInputs::integer(std::string_view field) const {
   if (auto* i = std::get_if<int64_t>(&raw(field))) return *i;
   missing(field);
 }

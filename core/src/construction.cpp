@@ -48,6 +48,10 @@ std::optional<ObjectView> Construction::find(std::string_view id) const {
   return ObjectView{it->second, *s.definition, *s.evaluation};
 }
 
+bool is_editing_op(std::string_view op) {
+  return op == "move" || op == "set" || op == "delete" || op == "undo" || op == "redo";
+}
+
 CommandOutcome Construction::apply(const nlohmann::json& command) {
   if (!command.is_object()) throw CommandError("a command must be a JSON object");
   auto op_it = command.find("op");

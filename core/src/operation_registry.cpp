@@ -31,8 +31,21 @@ int OperationSpec::field_index(std::string_view n) const {
   return -1;
 }
 
+namespace {
+
+/// "curvature_circle" -> "curvature circle".
+std::string title_of(const std::string& name) {
+  std::string t = name;
+  for (char& ch : t)
+    if (ch == '_') ch = ' ';
+  return t;
+}
+
+}  // namespace
+
 void OperationRegistry::add(OperationSpec spec) {
   if (by_name_.count(spec.name)) throw Error("operation registered twice: " + spec.name);
+  if (spec.title.empty()) spec.title = title_of(spec.name);
   ops_.push_back(std::make_unique<OperationSpec>(std::move(spec)));
   by_name_.emplace(ops_.back()->name, ops_.back().get());
 }

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add(c3d::tools::add_export_command);
   add(c3d::tools::add_replay_command);
   add(c3d::tools::add_journal_command);
+  add(c3d::tools::add_ops_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,5 +13,6 @@ Runner add_eval_command(CLI::App& app);
 Runner add_export_command(CLI::App& app);
 Runner add_replay_command(CLI::App& app);
 Runner add_journal_command(CLI::App& app);
+Runner add_ops_command(CLI::App& app);
 
 }  // namespace c3d::tools

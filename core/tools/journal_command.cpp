@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "c3d/core/interaction/session_activity.h"
 #include "c3d/core/journal/journal_copy.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/journal_verify.h"
@@ -25,6 +26,7 @@ using namespace c3d::journal;
 struct JournalOptions {
   std::string input, output, key, key_file;
   bool no_checkpoints = false;
+  bool metrics = false;
   std::size_t checkpoint_every = journal::kDefaultCheckpointInterval;
 };
 
@@ -107,6 +109,25 @@ std::string seconds(double t) {
   return s.str();
 }
 
+/// "user 0: 41.2 s on task (idle 12.0 s in 1 period), 14 commands (8 creating, ...)".
+void print_metrics(const journal::JournalReader& reader) {
+  std::cout << "process metrics (idle: gaps over " << journal::ActivityOptions().idle_after << " s):\n";
+  const auto users = interaction::session_activity(reader);
+  if (users.empty()) std::cout << "  no commands or UI events\n";
+  for (const auto& a : users) {
+    std::cout << "  user " << a.user << ": " << seconds(a.time_on_task) << " on task (t " << seconds(a.first_t)
+              << " to " << seconds(a.last_t) << "), idle " << seconds(a.idle_time) << " in " << a.idle_periods
+              << (a.idle_periods == 1 ? " period" : " periods") << "\n";
+    std::cout << "    commands " << a.commands << ": creating " << a.creating << ", set/delete " << a.edits << ", undo "
+              << a.undos << ", redo " << a.redos << ", moves " << a.moves << " in " << a.drags
+              << (a.drags == 1 ? " drag" : " drags") << " (path " << std::fixed << std::setprecision(3)
+              << a.drag_path << std::defaultfloat << " m)\n";
+    std::cout << "    PIP errors " << a.pip_errors << "; menus opened " << a.menu_opens;
+    for (std::size_t i = 0; i < a.menus.size(); ++i) std::cout << (i ? ", " : " (") << a.menus[i];
+    std::cout << (a.menus.empty() ? "" : ")") << "\n";
+  }
+}
+
 int run_info(const JournalOptions& o) {
   try {
     auto reader = open_journal_reader(o.input);
@@ -161,8 +182,12 @@ int run_info(const JournalOptions& o) {
         std::cout << "keys skipped (unknown to c3d): " << jsonl->stats().skipped_keys << "\n";
       std::cout << "integrity: a JSON Lines session has no digest chain\n";
     }
+    if (o.metrics) print_metrics(*reader);
   } catch (const JournalError& e) {
     return report(o.input, e);
+  } catch (const Error& e) {  // a header whose interaction options are malformed
+    std::cerr << o.input << ": " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }
@@ -222,6 +247,9 @@ Runner add_journal_command(CLI::App& app) {
   CLI::App* info = sub->add_subcommand("info", "Describe a session");
   info->add_option("journal", opt->input, "journal (.sqlite) or session file (.jsonl)")->required();
   add_key_options(info, *opt);
+  info->add_flag("--metrics", opt->metrics,
+                 "also how the session went, per user: time on task, commands, undos, drags, PIP errors, "
+                 "menus, idle time (a session of samples only through the interaction layer)");
 
   CLI::App* ver = sub->add_subcommand(
       "verify", "Check a journal's digest chain; exit 1 naming the first bad record");

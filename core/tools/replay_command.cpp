@@ -8,6 +8,7 @@
 #include <string>
 
 #include "c3d/core/construction.h"
+#include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/replay.h"
 #include "c3d/core/scene_writer.h"
@@ -32,6 +33,69 @@ void report(const std::string& path, const std::string& message) {
   else std::cerr << path << ": " << message << "\n";
 }
 
+void print_result(const ReplayCommandOptions& opt, const Construction& c) {
+  if (opt.hash) std::cout << state_hash(c) << "\n";
+  else std::cout << construction_to_text(c);
+}
+
+/// A session without command records: the layer derives them from the samples.
+int run_samples_only(const ReplayCommandOptions& opt, const journal::JournalReader& reader,
+                     const interaction::InteractionOptions& recorded) {
+  const std::string& name = opt.session;
+  interaction::SampleReplayOptions options;
+  options.interaction = recorded;
+  options.interaction.record_hashes = false;  // nothing recorded to compare them with
+  options.until_t = opt.until_t;
+  options.until_seq = opt.until_seq;
+  Construction c;
+  interaction::SampleReplayResult result;
+  try {
+    result = interaction::replay_samples(reader, c, options);
+  } catch (const Error& e) {
+    report(name, e.what());
+    return 1;
+  }
+  for (const auto& w : result.warnings) std::cerr << name << ": warning: " << w << "\n";
+  std::cerr << name << ": note: a session of tracker samples only: " << result.derived << " command"
+            << (result.derived == 1 ? "" : "s") << " derived from " << result.samples
+            << " samples by the interaction layer\n";
+  if (opt.until_seq && result.last_seq < *opt.until_seq) {
+    std::cerr << name << ": the samples give no command with seq " << *opt.until_seq << " (the last is "
+              << result.last_seq << ")\n";
+    return 1;
+  }
+  print_result(opt, c);
+  return 0;
+}
+
+/// --verify of a recording whose samples drove its commands: the samples,
+/// replayed through a fresh layer, must give the recorded commands and hashes.
+int verify_derived(const ReplayCommandOptions& opt, const journal::JournalReader& reader,
+                   const interaction::InteractionOptions& recorded) {
+  const std::string& name = opt.session;
+  if (!interaction::samples_drive_commands(reader, recorded)) {
+    std::cerr << name << ": note: the samples do not drive the commands (typed or scripted commands "
+                 "beside free samples): the state hashes were verified, the samples were not replayed\n";
+    return 0;
+  }
+  interaction::SampleReplayOptions options;
+  options.interaction = recorded;
+  options.compare = true;
+  Construction scratch;
+  interaction::SampleReplayResult result;
+  try {
+    result = interaction::replay_samples(reader, scratch, options);
+  } catch (const Error& e) {
+    report(name, e.what());
+    return 1;
+  }
+  if (result.divergence) {
+    std::cerr << name << ": " << result.divergence->describe() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 int run_replay(const ReplayCommandOptions& opt) {
   const std::string& name = opt.session;
   if (opt.until_t && !std::isfinite(*opt.until_t)) {
@@ -45,6 +109,20 @@ int run_replay(const ReplayCommandOptions& opt) {
     report(name, e.what());
     return 1;
   }
+  interaction::InteractionOptions recorded;
+  std::size_t commands = 0, samples = 0;
+  try {
+    recorded = interaction::recorded_interaction_options(reader->header());
+    reader->for_each(0, [&](std::size_t, const journal::Record& r) {
+      commands += std::holds_alternative<journal::CommandRecord>(r);
+      samples += std::holds_alternative<journal::Sample>(r);
+      return true;
+    });
+  } catch (const Error& e) {
+    report(name, e.what());
+    return 1;
+  }
+  if (commands == 0 && samples > 0) return run_samples_only(opt, *reader, recorded);
   journal::ReplayOptions options;
   options.verify = opt.verify;
   options.until_t = opt.until_t;
@@ -72,8 +150,9 @@ int run_replay(const ReplayCommandOptions& opt) {
               << result.last_seq << ")\n";
     return 1;
   }
-  if (opt.hash) std::cout << state_hash(c) << "\n";
-  else std::cout << construction_to_text(c);
+  if (opt.verify && samples > 0 && !opt.until_t && !opt.until_seq)
+    if (int code = verify_derived(opt, *reader, recorded)) return code;
+  print_result(opt, c);
   return 0;
 }
 

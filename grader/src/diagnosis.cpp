@@ -21,23 +21,10 @@ struct Confusion {
   std::string note;
 };
 
-const std::map<std::string, std::string, std::less<>>& concept_names() {
-  static const std::map<std::string, std::string, std::less<>> names{
-      {"curvature_center", "curvature centre"},
-      {"meusnier_point", "Meusnier point (centre of the osculating sphere)"},
-      {"curvature_plane", "curvature (osculating) plane"},
-      {"normal_plane", "normal plane"},
-      {"rectifying_plane", "rectifying plane"},
-      {"tangent", "tangent"},
-      {"curvature_axis", "curvature axis"},
-      {"curvature_circle", "curvature circle"},
-      {"osculating_sphere", "osculating sphere"},
-      {"frenet_frame", "Frenet frame"},
-      {"curvature", "curvature"},
-      {"curvature_radius", "radius of curvature"},
-      {"torsion", "torsion"},
-  };
-  return names;
+/// The operation's result as a sentence names it (the registry's title).
+std::string title_of(const std::string& op) {
+  const OperationSpec* spec = OperationRegistry::builtin().find(op);
+  return spec ? spec->title : op;
 }
 
 json with_op(const json& base, const std::string& op, const std::string& id) {
@@ -61,12 +48,11 @@ std::string point_name(const json& expect) {
 std::vector<Confusion> curve_point_confusions(const json& e) {
   const std::string op = e["op"].get<std::string>();
   const std::string at = " at " + point_name(e);
-  const auto& names = concept_names();
   std::vector<Confusion> out;
   auto same_kind_ops = [&](std::initializer_list<const char*> ops) {
     for (const char* other : ops)
       if (op != other)
-        out.push_back({{with_op(e, other, "__cand")}, "this is the " + names.at(other) + at + ", not the " + names.at(op)});
+        out.push_back({{with_op(e, other, "__cand")}, "this is the " + title_of(other) + at + ", not the " + title_of(op)});
   };
   const json c_center = with_op(e, "curvature_center", "__cc");
   const json c_plane = with_op(e, "curvature_plane", "__cp");
@@ -217,9 +203,7 @@ std::string another_point(const Exercise& ex, const Task& task, const Value& stu
     if (best_score < std::min(f1, f2)) return place_q(param(best));
     return place_q(t);
   };
-  const auto& names = concept_names();
-  const std::string op = e["op"].get<std::string>();
-  const std::string concept_name = names.count(op) ? names.at(op) : op;
+  const std::string concept_name = title_of(e["op"].get<std::string>());
   auto where = [&](const Vec3& at) { return place_text(at, p, point_name(e)); };
   if (auto at = search(whole_score); at && (*at - p).norm() > 1e-6)
     return "this is the " + concept_name + " at another point of the curve " + where(*at);

@@ -28,7 +28,17 @@ CREATE TABLE IF NOT EXISTS task_results (attempt_id INTEGER NOT NULL REFERENCES 
   earned REAL NOT NULL, object_id TEXT NOT NULL, command TEXT NOT NULL, error REAL, field TEXT NOT NULL,
   trials_held INTEGER NOT NULL, trials INTEGER NOT NULL, drag_states INTEGER NOT NULL,
   drag_held INTEGER NOT NULL, note TEXT NOT NULL, PRIMARY KEY (attempt_id, task_index));
+CREATE TABLE IF NOT EXISTS process (attempt_id INTEGER NOT NULL REFERENCES attempts(id), user INTEGER NOT NULL,
+  time_on_task REAL NOT NULL, idle_time REAL NOT NULL, commands INTEGER NOT NULL, creating INTEGER NOT NULL,
+  edits INTEGER NOT NULL, undos INTEGER NOT NULL, redos INTEGER NOT NULL, drags INTEGER NOT NULL,
+  drag_path REAL NOT NULL, pip_errors INTEGER NOT NULL, menu_opens INTEGER NOT NULL, menus TEXT NOT NULL,
+  PRIMARY KEY (attempt_id, user));
+CREATE TABLE IF NOT EXISTS task_process (attempt_id INTEGER NOT NULL REFERENCES attempts(id),
+  task_index INTEGER NOT NULL, made_t REAL, correct_t REAL, time_to_correct REAL, time_on_task REAL NOT NULL,
+  commands INTEGER NOT NULL, PRIMARY KEY (attempt_id, task_index));
 )sql";
+
+double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 
 class Statement {
  public:
@@ -150,6 +160,8 @@ int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& 
     Statement a(db_, "INSERT INTO attempts (grading_id, student_id, exercise_id, session, session_digest, graded, "
                      "error, score, max_score, commands, work) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
     Statement t(db_, "INSERT INTO task_results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
+    Statement pu(db_, "INSERT INTO process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+    Statement pt(db_, "INSERT INTO task_process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     for (const auto& r : results) {
       const int64_t student = id_of(db_, "SELECT id FROM students WHERE name = ?1",
                                     "INSERT INTO students (name) VALUES (?1)", {r.student}, {});
@@ -164,6 +176,21 @@ int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& 
             .bind(9, x.error).bind(10, x.field).bind(11, static_cast<int64_t>(x.trials_held))
             .bind(12, static_cast<int64_t>(x.trials)).bind(13, static_cast<int64_t>(x.drag_states))
             .bind(14, static_cast<int64_t>(x.drag_held)).bind(15, x.note).run();
+      }
+      for (const auto& u : r.process.users) {
+        std::string menus;
+        for (const auto& m : u.menus) menus += (menus.empty() ? "" : ",") + m;
+        pu.bind(1, attempt).bind(2, u.user).bind(3, u.time_on_task).bind(4, u.idle_time)
+            .bind(5, static_cast<int64_t>(u.commands)).bind(6, static_cast<int64_t>(u.creating))
+            .bind(7, static_cast<int64_t>(u.edits)).bind(8, static_cast<int64_t>(u.undos))
+            .bind(9, static_cast<int64_t>(u.redos)).bind(10, static_cast<int64_t>(u.drags)).bind(11, u.drag_path)
+            .bind(12, static_cast<int64_t>(u.pip_errors)).bind(13, static_cast<int64_t>(u.menu_opens)).bind(14, menus)
+            .run();
+      }
+      for (std::size_t i = 0; i < r.process.tasks.size(); ++i) {
+        const TaskProcess& x = r.process.tasks[i];
+        pt.bind(1, attempt).bind(2, static_cast<int64_t>(i)).bind(3, or_nan(x.made_t)).bind(4, or_nan(x.correct_t))
+            .bind(5, or_nan(x.time_to_correct)).bind(6, x.time_on_task).bind(7, static_cast<int64_t>(x.commands)).run();
       }
     }
     exec(db_, "COMMIT");
@@ -191,6 +218,8 @@ std::vector<GradebookEntry> Gradebook::overview() const {
                   WHERE b.student_id = a.student_id AND eb.name = e.name)
     ORDER BY e.name, st.name)sql");
   Statement t(db_, "SELECT name, status, note FROM task_results WHERE attempt_id = ?1 ORDER BY task_index");
+  Statement pu(db_, "SELECT count(*), total(time_on_task), total(idle_time), total(commands), total(undos), "
+                    "total(redos), total(drags), total(pip_errors) FROM process WHERE attempt_id = ?1");
   while (s.step()) {
     GradebookEntry g;
     g.student = s.text(0);
@@ -209,6 +238,19 @@ std::vector<GradebookEntry> Gradebook::overview() const {
       g.notes.push_back(t.text(2));
     }
     t.reset();
+    pu.bind(1, s.integer(9));
+    if (pu.step() && pu.integer(0) > 0) {
+      GradebookProcess p;
+      p.time_on_task = pu.real(1);
+      p.idle_time = pu.real(2);
+      p.commands = pu.integer(3);
+      p.undos = pu.integer(4);
+      p.redos = pu.integer(5);
+      p.drags = pu.integer(6);
+      p.pip_errors = pu.integer(7);
+      g.process = p;
+    }
+    pu.reset();
     out.push_back(std::move(g));
   }
   return out;

@@ -23,7 +23,7 @@ void write_gradebook_report(const std::string& gradebook_path, const std::string
       if (!current.empty()) o << "</table>\n";
       current = e.exercise;
       o << "<h2>" << html_escape(e.title) << " <code>" << html_escape(e.exercise) << "</code></h2>\n"
-        << "<table class=\"exercise\"><tr><th>student</th><th>score</th><th>tasks</th><th>attempts</th><th>grading</th></tr>\n";
+        << "<table class=\"exercise\"><tr><th>student</th><th>score</th><th>tasks</th><th>how it went</th><th>attempts</th><th>grading</th></tr>\n";
     }
     o << "<tr><td>" << html_escape(e.student) << "</td><td>" << short_number(e.score) << " / " << short_number(e.max_score)
       << "</td><td>";
@@ -35,6 +35,11 @@ void write_gradebook_report(const std::string& gradebook_path, const std::string
           << html_escape(e.tasks[k].second == "correct" ? "" : e.notes[k]) << "</td></tr>";
       o << "</table>";
     }
+    o << "</td><td>";
+    if (e.process)
+      o << short_number(e.process->time_on_task) << " s on task, " << short_number(e.process->idle_time) << " s idle; "
+        << e.process->commands << " commands, " << e.process->undos << " undo, " << e.process->redos << " redo, "
+        << e.process->drags << " drags, " << e.process->pip_errors << " PIP errors";
     o << "</td><td>" << e.attempts << "</td><td>" << e.grading << "</td></tr>\n";
   }
   if (!current.empty()) o << "</table>\n";

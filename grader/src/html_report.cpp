@@ -7,6 +7,7 @@
 #include "c3d/grader/result_output.h"
 #include "html_text.h"
 #include "picture.h"
+#include "process_section.h"
 
 namespace c3d::grader {
 
@@ -103,19 +104,20 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
         << "</td><td>" << t.trials_held << " / " << t.trials << "</td><td>" << t.drag_held << " / " << t.drag_states
         << "</td><td>" << html_escape(t.note) << "</td></tr>\n";
     }
-    p << "</table>\n";
+    p << "</table>\n" << process_section_html(r.process);
     for (std::size_t k = 0; k < r.tasks.size() && r.graded; ++k) {
       const TaskResult& t = r.tasks[k];
       const Task& task = ex.tasks[k];
       const std::string stem = name + "-task" + std::to_string(k + 1);
       if (options.pictures && final_state) {
         std::string error;
-        if (render_picture(*final_state, t.object_id, (fs::path(dir) / (stem + ".png")).string(), options.picture_width,
-                           options.picture_height, error))
+        const PictureStyle style{options.picture_width, options.picture_height, options.highlight_color};
+        if (render_picture(*final_state, t.object_id, style, (fs::path(dir) / (stem + ".png")).string(), error))
           p << "<figure><img src=\"" << stem << ".png\" alt=\"final construction, " << html_escape(t.object_id)
             << " highlighted\" width=\"" << options.picture_width << "\" height=\"" << options.picture_height
             << "\"><figcaption>" << html_escape(t.name) << ": the final construction"
-            << (t.object_id.empty() ? "" : ", " + html_escape(t.object_id) + " highlighted") << "</figcaption></figure>\n";
+            << (t.object_id.empty() ? "" : ", " + html_escape(t.object_id) + " highlighted and its inputs framed")
+            << "</figcaption></figure>\n";
         else
           p << "<p>No picture: " << html_escape(error) << "</p>\n";
       }

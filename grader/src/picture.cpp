@@ -1,5 +1,6 @@
 #include "picture.h"
 
+#include <map>
 #include <memory>
 #include <mutex>
 
@@ -9,9 +10,26 @@
 
 namespace c3d::grader {
 
-bool render_picture(const Construction& c, const std::string& highlight_id, const std::string& png_path, int width,
-                    int height, std::string& error) {
-  namespace r = c3d::sim::render;
+namespace r = c3d::sim::render;
+
+PictureFocus picture_focus(const Construction& c, const std::string& id) {
+  PictureFocus f;
+  const auto o = c.find(id);
+  if (!o) return f;
+  std::map<int, std::string> id_of_slot;
+  for (const ObjectView& v : c.objects()) id_of_slot[v.slot] = v.definition.id;
+  std::vector<std::string> inputs;
+  for (int slot : o->definition.inputs)
+    if (auto it = id_of_slot.find(slot); it != id_of_slot.end()) inputs.push_back(it->second);
+  f.framed = inputs;
+  f.framed.push_back(id);
+  // A number has nothing to draw: what it measures is shown instead.
+  f.highlighted = o->evaluation.kind == Kind::Scalar ? inputs : std::vector<std::string>{id};
+  return f;
+}
+
+bool render_picture(const Construction& c, const std::string& object_id, const PictureStyle& style,
+                    const std::string& png_path, std::string& error) {
   // One OSMesa context for all pictures of a run: creating one costs more
   // than a picture.
   static std::mutex mutex;
@@ -23,12 +41,20 @@ bool render_picture(const Construction& c, const std::string& highlight_id, cons
       return false;
     }
     if (!renderer) renderer = r::make_renderer(r::Backend::OSMesa);
+    const PictureFocus focus = picture_focus(c, object_id);
+    BBox box = focus.framed.empty() ? BBox() : r::construction_bounds(c, focus.framed);
+    if (box.is_empty()) box = r::construction_bounds(c);
     r::ConstructionSceneBuilder builder;
     r::DisplayState display;
-    if (!highlight_id.empty()) display.highlight.push_back(highlight_id);
-    display.options = r::display_options_for(r::construction_bounds(c));
+    display.highlight = focus.highlighted;
+    display.options = r::display_options_for(box);
+    // Surfaces and solids translucent, the graded object in a colour of its
+    // own and drawn through whatever still hides it.
+    display.options.surface_opacity = style.surface_opacity;
+    display.options.highlight_color = r::Color::from_hex(style.highlight_color);
+    display.options.highlight_xray = true;
     const r::Scene scene = builder.build(c, display);
-    const r::Camera camera = r::frame_construction(c, r::Intrinsics::from_vertical_fov(45, width, height));
+    const r::Camera camera = r::frame_bounds(box, r::Intrinsics::from_vertical_fov(45, style.width, style.height));
     r::write_png(renderer->render(scene, camera), png_path);
     return true;
   } catch (const std::exception& e) {

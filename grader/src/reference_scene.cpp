@@ -4,12 +4,6 @@
 
 namespace c3d::grader {
 
-namespace {
-
-bool is_movable_op(const std::string& op) { return op == "point" || op == "point_on"; }
-
-}  // namespace
-
 std::vector<std::string> place_given(Construction& c, const GivenPositions& positions) {
   std::vector<std::string> failed;
   for (const auto& [id, p] : positions) {
@@ -51,7 +45,8 @@ ReferenceScene::ReferenceScene(const Exercise& exercise)
       if (outcome.id.empty() || !c.find(outcome.id))
         throw ExerciseError("given[" + std::to_string(i) + "]: a given command must create an object");
       given_ids_.push_back(outcome.id);
-      if (is_movable_op(command["op"].get<std::string>())) movable_.push_back(outcome.id);
+      // Free and glued points: the operations the registry gives a mover.
+      if (c.find(outcome.id)->definition.op->move) movable_.push_back(outcome.id);
     } catch (const ExerciseError&) {
       throw;
     } catch (const Error& e) {

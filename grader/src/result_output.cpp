@@ -80,6 +80,7 @@ nlohmann::ordered_json session_to_json(const SessionResult& s) {
   nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
   for (const auto& t : s.tasks) tasks.push_back(task_to_json(t));
   j["tasks"] = std::move(tasks);
+  if (s.graded) j["process"] = process_to_json(s.process);
   return j;
 }
 

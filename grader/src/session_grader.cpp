@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "c3d/core/interaction/interaction_layer.h"
+#include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/replay.h"
 #include "c3d/core/state_hash.h"
@@ -61,10 +61,6 @@ class DragSampler {
   uint64_t count_ = 0, stride_ = 1;
   std::vector<DragState> states_;
 };
-
-bool is_editing_op(const std::string& op) {
-  return op == "move" || op == "set" || op == "delete" || op == "undo" || op == "redo";
-}
 
 nlohmann::json without_attributes(nlohmann::json c) {
   if (c.is_object()) {
@@ -129,36 +125,26 @@ class SessionGrader {
     // Verifying every command's hash costs a hash of the whole construction
     // per command (quadratic in the session); the hash after the last command
     // covers the state that is graded, so that one is compared.
-    journal::ReplayOptions options;
-    options.verify = false;
-    std::unique_ptr<interaction::InteractionLayer> layer;
-    journal::SampleSink sample_sink;
     if (commands == 0 && samples > 0) {
       // A session of samples only: the interaction layer derives the commands.
       r_.warnings.push_back("a session of tracker samples only: its commands were derived by the interaction layer");
-      interaction::InteractionOptions lo;
-      lo.record_hashes = false;
-      layer = std::make_unique<interaction::InteractionLayer>(*c_, lo);
-      sample_sink = [&](const journal::Sample& s) {
-        charge(1);
-        auto out = layer->feed(s);
-        if (out.commands.empty()) return;
-        // The layer names what it creates (obj1, ...): the k creating commands
-        // of this sample made the last k objects, in order.
-        std::size_t creating = 0;
-        for (const auto& rec : out.commands) creating += !is_editing_op(rec.command.value("op", ""));
-        const auto objects = c_->objects();
-        std::size_t next = objects.size() >= creating ? objects.size() - creating : objects.size();
-        for (const auto& rec : out.commands) {
-          CommandOutcome outcome;
-          if (rec.command.contains("id") && rec.command["id"].is_string()) outcome.id = rec.command["id"].get<std::string>();
-          if (!is_editing_op(rec.command.value("op", "")) && next < objects.size())
-            outcome.id = objects[next++].definition.id;
-          on_command(rec, outcome);
-        }
-      };
+      interaction::SampleReplayOptions options;
+      options.interaction = interaction::recorded_interaction_options(reader.header());
+      options.interaction.record_hashes = false;
+      interaction::SampleReplaySinks sinks;
+      sinks.sample = [&](const journal::Sample&) { charge(1); };
+      sinks.command = [&](const interaction::DerivedCommand& d) { on_command(d.record, d.outcome); };
+      sinks.event = [&](const journal::EventRecord& e) { activity_.add_event(e); };
+      const interaction::SampleReplayResult res = interaction::replay_samples(reader, *c_, options, sinks);
+      r_.records = res.samples;
+      for (const auto& w : res.warnings) r_.warnings.push_back(w);
+      for (const auto& id : ex_.given_ids) given_ids_.insert(session_id(id));
+      return;
     }
-    journal::Replayer replayer(reader, *c_, options, journal::as_fast_as_possible(), sample_sink);
+    journal::ReplayOptions options;
+    options.verify = false;
+    journal::Replayer replayer(reader, *c_, options);
+    replayer.set_event_sink([&](const journal::EventRecord& e) { activity_.add_event(e); });
     replayer.set_command_sink([&](const journal::CommandRecord& rec, const CommandOutcome& outcome) {
       on_command(rec, outcome);
       last_hash_ = rec.hash;
@@ -201,6 +187,7 @@ class SessionGrader {
     place_given(*c_, to_session_ids(prep_.given_positions));
     for (std::size_t i = 0; i < ex_.tasks.size(); ++i) r_.tasks.push_back(judge(i, candidates[i]));
     for (const auto& t : r_.tasks) r_.score += t.earned;
+    r_.process = process();
     r_.graded = true;
   }
 
@@ -214,7 +201,45 @@ class SessionGrader {
                             std::to_string(limits_.max_work) + " work units (commands and recomputations)");
   }
 
+  /// When each task's object was made and defined, from the times the replay noted.
+  ProcessMetrics process() const {
+    ProcessMetrics p;
+    p.users = activity_.users();
+    const std::size_t given = ex_.given.size();
+    p.start = command_t_.size() > given ? command_t_[given] : command_t_.empty() ? 0 : command_t_.back();
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < r_.tasks.size(); ++i) {
+      const TaskResult& t = r_.tasks[i];
+      TaskProcess tp;
+      tp.task = t.name;
+      if (auto it = made_t_.find(t.object_id); !t.object_id.empty() && it != made_t_.end()) {
+        tp.made_t = it->second;
+        order.push_back(i);
+      }
+      if (t.status == TaskStatus::Correct)
+        if (auto it = defined_t_.find(t.object_id); it != defined_t_.end()) {
+          tp.correct_t = it->second;
+          tp.time_to_correct = it->second - p.start;
+        }
+      p.tasks.push_back(std::move(tp));
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return *p.tasks[a].made_t < *p.tasks[b].made_t; });
+    double previous = p.start;
+    bool first = true;
+    for (std::size_t i : order) {
+      TaskProcess& tp = p.tasks[i];
+      tp.time_on_task = std::max(0.0, *tp.made_t - previous);
+      for (std::size_t k = given; k < command_t_.size(); ++k)
+        tp.commands += (first ? command_t_[k] >= previous : command_t_[k] > previous) && command_t_[k] <= *tp.made_t;
+      previous = std::max(previous, *tp.made_t);
+      first = false;
+    }
+    return p;
+  }
+
   void on_command(const journal::CommandRecord& rec, const CommandOutcome& outcome) {
+    activity_.add_command(rec);
+    command_t_.push_back(rec.t);
     ++r_.commands;
     charge(1 + outcome.ids.size());
     if (r_.commands > limits_.max_commands) throw SessionRejected("too many commands");
@@ -238,7 +263,11 @@ class SessionGrader {
       r_.warnings.push_back("command " + std::to_string(index + 1) +
                             " differs from the exercise's given command: the session may not have been made for this exercise");
     }
-    if (!outcome.id.empty() && !is_editing_op(op)) made_by_[outcome.id] = rec.command;
+    if (!outcome.id.empty() && !is_editing_op(op)) {
+      made_by_[outcome.id] = rec.command;
+      made_t_[outcome.id] = defined_t_[outcome.id] = rec.t;
+    }
+    if (op == "set" && !outcome.id.empty()) defined_t_[outcome.id] = rec.t;
     if (op == "move" && command.contains("id") && command["id"].is_string()) {
       auto it = from_session_.find(command["id"].get<std::string>());
       if (it != from_session_.end() && std::find(movable_.begin(), movable_.end(), it->second) != movable_.end() &&
@@ -435,27 +464,30 @@ class SessionGrader {
   std::optional<std::string> last_hash_;  // recorded after the last command
   int64_t last_seq_ = 0;  // objects the session's commands made so far
   std::map<std::string, std::string, std::less<>> to_session_, from_session_;
+  journal::ActivityCounter activity_;
+  std::vector<double> command_t_;  // the time of every command, in order
+  std::map<std::string, double, std::less<>> made_t_, defined_t_;  // by object: when made, when last defined
 };
 
 }  // namespace
 
-SessionResult grade_session(const PreparedExercise& prep, const std::string& path, const GradeLimits& limits,
-                            std::shared_ptr<Construction>* final_state) {
-  SessionResult r;
-  r.path = path;
-  r.student = std::filesystem::path(path).stem().string();
+namespace {
+
+void mark_ungraded(const PreparedExercise& prep, SessionResult& r);
+
+/// Grades `reader` into `r` (student and path set); never throws.
+void grade_into(const PreparedExercise& prep, const journal::JournalReader& reader, const GradeLimits& limits,
+                SessionResult& r, std::shared_ptr<Construction>* final_state) {
   r.max_score = prep.exercise.max_score();
   try {
-    r.session_digest = file_digest(path);
-    auto reader = journal::open_journal_reader(path);
-    const auto header = reader->header();
+    const auto header = reader.header();
     if (auto it = header.fields.find("student"); it != header.fields.end() && it->is_string() && !it->get<std::string>().empty())
       r.student = it->get<std::string>();
     if (auto it = header.fields.find("exercise"); it != header.fields.end() && it->is_string() &&
                                                   it->get<std::string>() != prep.exercise.id)
       r.warnings.push_back("the session was recorded for exercise '" + it->get<std::string>() + "'");
     SessionGrader grader(prep, limits, r);
-    grader.replay(*reader);
+    grader.replay(reader);
     grader.grade();
     if (final_state) *final_state = grader.construction();
   } catch (const std::bad_alloc&) {
@@ -465,18 +497,52 @@ SessionResult grade_session(const PreparedExercise& prep, const std::string& pat
     r.graded = false;
     r.error = e.what();
   }
-  if (!r.graded) {
-    r.score = 0;
-    r.tasks.clear();
-    for (const Task& task : prep.exercise.tasks) {
-      TaskResult t;
-      t.name = task.name;
-      t.points = task.points;
-      t.status = TaskStatus::Missing;
-      t.note = "the session could not be graded: " + r.error;
-      r.tasks.push_back(std::move(t));
-    }
+  if (!r.graded) mark_ungraded(prep, r);
+}
+
+/// Every task missing, with why the session could not be graded.
+void mark_ungraded(const PreparedExercise& prep, SessionResult& r) {
+  r.graded = false;
+  r.score = 0;
+  r.tasks.clear();
+  r.process = {};
+  for (const Task& task : prep.exercise.tasks) {
+    TaskResult t;
+    t.name = task.name;
+    t.points = task.points;
+    t.status = TaskStatus::Missing;
+    t.note = "the session could not be graded: " + r.error;
+    r.tasks.push_back(std::move(t));
   }
+}
+
+}  // namespace
+
+SessionResult grade_journal(const PreparedExercise& prep, const journal::JournalReader& reader,
+                            const std::string& student, const GradeLimits& limits,
+                            std::shared_ptr<Construction>* final_state) {
+  SessionResult r;
+  r.student = student;
+  grade_into(prep, reader, limits, r, final_state);
+  return r;
+}
+
+SessionResult grade_session(const PreparedExercise& prep, const std::string& path, const GradeLimits& limits,
+                            std::shared_ptr<Construction>* final_state) {
+  SessionResult r;
+  r.path = path;
+  r.student = std::filesystem::path(path).stem().string();
+  std::unique_ptr<journal::JournalReader> reader;
+  try {
+    r.session_digest = file_digest(path);
+    reader = journal::open_journal_reader(path);
+  } catch (const std::exception& e) {
+    r.max_score = prep.exercise.max_score();
+    r.error = e.what();
+    mark_ungraded(prep, r);
+    return r;
+  }
+  grade_into(prep, *reader, limits, r, final_state);
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "c3d/core/construction.h"
+#include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/replay.h"
 #include "c3d/sim/render/contact_sheet.h"
@@ -143,9 +144,19 @@ int run(const ReplayRenderOptions& opt) {
   try {
     fs::create_directories(opt.out_dir);
     // The final construction frames the observer and sizes points and tubes,
-    // the same for every frame (a pre-pass over the commands only).
+    // the same for every frame (a pre-pass over the commands only; over the
+    // samples through the interaction layer when there are no commands).
+    const interaction::InteractionOptions recorded = interaction::recorded_interaction_options(reader->header());
     Construction final_construction;
-    journal::replay(*reader, final_construction);
+    const SessionOverview first_look = overview_of(*reader);
+    if (first_look.commands == 0 && first_look.samples > 0) {
+      interaction::SampleReplayOptions derive;
+      derive.interaction = recorded;
+      derive.interaction.record_hashes = false;
+      interaction::replay_samples(*reader, final_construction, derive);
+    } else {
+      journal::replay(*reader, final_construction);
+    }
     const BBox bounds = construction_bounds(final_construction);
     DisplayOptions display = display_options_for(bounds);
     display.curvature_comb = opt.comb;
@@ -158,6 +169,7 @@ int run(const ReplayRenderOptions& opt) {
     PlayerOptions po;
     po.ui = ui;
     po.verify = opt.verify;
+    po.interaction = recorded;
     SessionPlayer player(*reader, po);
     const SessionOverview& ov = player.overview();
 
@@ -196,7 +208,10 @@ int run(const ReplayRenderOptions& opt) {
     bool told_fallback = false;
 
     std::unique_ptr<VideoWriter> video;
-    if (!opt.video.empty() && !opt.snapshot) video = std::make_unique<VideoWriter>(opt.video, opt.fps / 1.0, width, height);
+    if (!opt.video.empty() && !opt.snapshot) {
+      video = std::make_unique<VideoWriter>(opt.video, opt.fps / 1.0, width, height);
+      if (!video->warning().empty()) std::cerr << "c3d-sim replay: warning: " << opt.video << ": " << video->warning() << "\n";
+    }
     const std::vector<std::size_t> sheet_frames = contact_sheet_frames(times.size());
     std::vector<ContactFrame> sheet;
     std::size_t next_sheet = 0;
@@ -280,7 +295,7 @@ Runner add_replay_command(CLI::App& app) {
   sub->add_option("--to", opt->to, "last session time shown (seconds; default the end)");
   sub->add_option("--rate", opt->rate, "session seconds per video second")->capture_default_str();
   sub->add_flag("--frames", opt->frames, "write the PNG sequence DIR/frame_NNNNNN.png (default without other outputs)");
-  sub->add_option("--video", opt->video, "also write a video (MPEG-4, e.g. FILE.mp4)");
+  sub->add_option("--video", opt->video, "also write a video (H.264 in MP4, e.g. FILE.mp4)");
   sub->add_option("--contact-sheet", opt->contact_sheet, "also write thumbnails over time to this PNG");
   sub->add_option("--snapshot", opt->snapshot, "render only the frame at session time T (seconds, or 'end') to DIR/snapshot_T.png");
   sub->add_flag("--verify", opt->verify, "compare every recorded state hash; exit 1 at the first difference");

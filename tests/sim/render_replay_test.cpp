@@ -117,7 +117,7 @@ TEST(RenderReplay, FramesDoNotDependOnLlvmpipesThreadCount) {
   EXPECT_EQ(bytes_of(a / "snapshot_20.000.png"), bytes_of(b / "snapshot_20.000.png"));
 }
 
-TEST(RenderReplay, VideoIsWrittenWithMp4v) {
+TEST(RenderReplay, VideoIsWrittenInAnMp4Container) {
   const fs::path dir = fresh_dir("video");
   ASSERT_EQ(run_sim(kElementary + " -o " + dir.string() + " --fps 4 --size 160x96 --video " +
                     (dir / "v.mp4").string() + " -q"),

@@ -246,8 +246,69 @@ TEST_P(SynthEveryOperation, WithNoiseTheSameObjectsAreBuiltWithinTheNoise) {
     }
 }
 
+/// A field's default value as the script would write it.
+nlohmann::json default_json(const FieldValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<int64_t>(&v)) return *i;
+  if (const auto* b = std::get_if<bool>(&v)) return *b;
+  if (const auto* t = std::get_if<std::string>(&v)) return *t;
+  return nullptr;
+}
+
+TEST_P(SynthEveryOperation, AFieldGivenAtItsDefaultIsPerformedWhenItGivesTheSameObject) {
+  const std::string& name = GetParam();
+  const OperationSpec* op = OperationRegistry::builtin().find(name);
+  auto it = cases().find(name);
+  ASSERT_TRUE(op && it != cases().end());
+  for (const FieldSpec& f : op->fields) {
+    const nlohmann::json value = default_json(f.default_value);
+    if (value.is_null()) continue;
+    auto command = nlohmann::ordered_json::parse(it->second);
+    command[f.name] = value;
+    const Script with_default = script_of(case_script(command.dump()), name);
+    command.erase(f.name);
+    const Script left_out = script_of(case_script(command.dump()), name);
+    // Whether the kernel makes the same object of both (a bspline's degree 3
+    // is lowered to n - 1 only when the field is left out).
+    std::unique_ptr<Construction> a, b;
+    try {
+      a = evaluate(with_default);
+    } catch (const Error&) {
+    }
+    b = evaluate(left_out);
+    std::map<std::string, std::string> same_ids;
+    for (const ObjectView& o : b->objects()) same_ids[o.definition.id] = o.definition.id;
+    const bool same = a && !compare_constructions(*a, *b, same_ids);
+    MemoryJournal journal;
+    try {
+      const SynthResult r = synthesize(with_default, {}, journal);
+      EXPECT_TRUE(same) << name << "." << f.name << " = " << value << " was performed, but it is not what the PIP gives";
+      EXPECT_TRUE(r.exact) << name << "." << f.name;
+      const LayerReplay replay = replay_samples(journal.records);
+      const auto difference = compare_constructions(*a, *replay.construction, r.ids);
+      EXPECT_FALSE(difference) << name << "." << f.name << ": " << *difference;
+    } catch (const ScriptError& e) {
+      EXPECT_FALSE(same) << name << "." << f.name << " = " << value << ": " << e.what();
+      if (!same && a) EXPECT_NE(std::string(e.what()).find("'" + f.name + "'"), std::string::npos) << e.what();
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Registry, SynthEveryOperation, ::testing::ValuesIn(all_operations()),
                          [](const auto& info) { return info.param; });
+
+TEST(SynthClosedLoop, AFieldThePipCannotGiveIsRefusedWithItsName) {
+  // Degree 2 of four control points: the PIP always gives 3.
+  const Script script = script_of(case_script(R"({"op":"bspline","id":"X","control":["Q1","Q2","Q3","Q4"],"degree":2})"));
+  MemoryJournal journal;
+  try {
+    synthesize(script, {}, journal);
+    FAIL() << "degree 2 was performed";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("'degree' of bspline cannot be given with pen and PIP"), std::string::npos)
+        << e.what();
+  }
+}
 
 TEST(SynthClosedLoop, EditingCommandsUndoRedoDeleteAndSlidersReplayExactly) {
   const Script script = script_of(R"(

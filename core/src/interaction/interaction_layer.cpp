@@ -34,6 +34,8 @@ void LayerOutput::append(LayerOutput&& o) {
                   std::make_move_iterator(o.commands.end()));
   events.insert(events.end(), std::make_move_iterator(o.events.begin()),
                 std::make_move_iterator(o.events.end()));
+  outcomes.insert(outcomes.end(), std::make_move_iterator(o.outcomes.begin()),
+                  std::make_move_iterator(o.outcomes.end()));
 }
 
 InteractionLayer::Impl::Impl(Construction& construction, InteractionOptions o)
@@ -85,6 +87,7 @@ std::optional<CommandOutcome> InteractionLayer::Impl::apply(LayerOutput& out, do
   r.command = std::move(cmd);
   if (opt.record_hashes && (opt.hash_drag_moves || !drag_move)) r.hash = state_hash(c);
   out.commands.push_back(std::move(r));
+  out.outcomes.push_back(outcome);
   prune(out, t);
   return outcome;
 }

@@ -85,13 +85,13 @@ const std::vector<SliderSpec>& slider_specs() {
 PipLayout::PipLayout(const OperationRegistry& registry) : registry_(registry), buttons_(kMenuCount) {
   for (const auto& op : registry.all()) {
     auto& list = buttons_[static_cast<int>(op->menu)];
-    list.push_back({op.get(), std::nullopt, "op:" + op->name});
+    list.push_back({op.get(), std::nullopt, "op:" + op->name, std::nullopt, label_of(op->name, std::nullopt)});
     for (const FieldSpec& f : op->fields)
       if (f.type == FieldType::RefOrName && f.required)
         for (const std::string& c : f.choices)
-          list.push_back({op.get(), c, "op:" + op->name + ":" + c});
+          list.push_back({op.get(), c, "op:" + op->name + ":" + c, std::nullopt, label_of(op->name, c)});
     for (const std::string& a : alternative_buttons(*op))
-      list.push_back({op.get(), std::nullopt, "op:" + op->name + ":" + a, a});
+      list.push_back({op.get(), std::nullopt, "op:" + op->name + ":" + a, a, label_of(op->name, a)});
   }
   for (Menu m : kSeedBar) bar_.push_back(m);
   for (Menu m : kAllMenus)
@@ -178,7 +178,7 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
     w.op = list[i].op;
     w.choice = list[i].choice;
     w.alternative = list[i].alternative;
-    w.label = label_of(list[i].op->name, list[i].choice ? list[i].choice : list[i].alternative);
+    w.label = list[i].label;
     out.push_back(std::move(w));
   }
   for (int i = 0; i < slider_rows; ++i) {

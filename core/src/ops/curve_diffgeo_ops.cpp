@@ -82,33 +82,34 @@ Value build_curvature_radius(const BuildInputs& in) {
 void register_curve_diffgeo_ops(OperationRegistry& r) {
   struct Entry {
     const char* name;
+    const char* title;  // "" : made from the name
     Kind result;
     Builder build;
     const char* help;
   };
   const Entry entries[] = {
-      {"frenet_frame", Kind::Frame, build_frenet_frame,
+      {"frenet_frame", "Frenet frame", Kind::Frame, build_frenet_frame,
        "Frenet frame: tangent, normal, binormal, curvature and torsion at the point."},
-      {"curvature_center", Kind::Point, build_curvature_center, "Centre of curvature x + rho n."},
-      {"curvature_circle", Kind::Circle, build_curvature_circle,
+      {"curvature_center", "curvature centre", Kind::Point, build_curvature_center, "Centre of curvature x + rho n."},
+      {"curvature_circle", "", Kind::Circle, build_curvature_circle,
        "Osculating circle: centre x + rho n, radius rho, in the osculating plane."},
-      {"curvature_plane", Kind::Plane, build_curvature_plane,
+      {"curvature_plane", "curvature (osculating) plane", Kind::Plane, build_curvature_plane,
        "Osculating plane through the point, spanned by t and n."},
-      {"normal_plane", Kind::Plane, build_normal_plane, "Plane through the point with normal t."},
-      {"rectifying_plane", Kind::Plane, build_rectifying_plane,
+      {"normal_plane", "", Kind::Plane, build_normal_plane, "Plane through the point with normal t."},
+      {"rectifying_plane", "", Kind::Plane, build_rectifying_plane,
        "Plane through the point with normal n."},
-      {"curvature_axis", Kind::Line, build_curvature_axis,
+      {"curvature_axis", "", Kind::Line, build_curvature_axis,
        "Line through the curvature centre along the binormal."},
-      {"meusnier_point", Kind::Point, build_meusnier_point,
+      {"meusnier_point", "Meusnier point (centre of the osculating sphere)", Kind::Point, build_meusnier_point,
        "Centre of the osculating sphere x + rho n + (rho'/tau) b."},
-      {"osculating_sphere", Kind::Sphere, build_osculating_sphere,
+      {"osculating_sphere", "", Kind::Sphere, build_osculating_sphere,
        "Sphere of curvature: centre the Meusnier point, through the curve point."},
-      {"curvature", Kind::Scalar, build_curvature, "Curvature kappa (1/m)."},
-      {"torsion", Kind::Scalar, build_torsion, "Torsion tau (1/m), positive for right-handed."},
-      {"curvature_radius", Kind::Scalar, build_curvature_radius, "Radius of curvature rho (m)."},
+      {"curvature", "", Kind::Scalar, build_curvature, "Curvature kappa (1/m)."},
+      {"torsion", "", Kind::Scalar, build_torsion, "Torsion tau (1/m), positive for right-handed."},
+      {"curvature_radius", "radius of curvature", Kind::Scalar, build_curvature_radius, "Radius of curvature rho (m)."},
   };
   for (const Entry& e : entries)
-    r.add({.name = e.name, .menu = Menu::Diffgeo, .result = e.result,
+    r.add({.name = e.name, .title = e.title, .menu = Menu::Diffgeo, .result = e.result,
            .fields = {ref("curve", kCurveKinds, "a curve"),
                       ref("point", kPoint, "a point on the curve")},
            .build = e.build, .help = e.help});

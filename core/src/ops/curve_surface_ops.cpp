@@ -22,11 +22,11 @@ namespace c3d::ops {
 
 namespace {
 
-/// Degree given or the default 3 lowered to n-1; an explicit degree above n-1
-/// rejects the command.
+/// Degree given or the field's default lowered to n-1; an explicit degree
+/// above n-1 rejects the command.
 int degree_for(const BuildInputs& in, const char* field, int n, const char* what) {
-  if (!in.has(field)) return std::min(3, n - 1);
-  const int64_t d = in.integer_or(field, 3);
+  if (!in.has(field)) return static_cast<int>(std::min<int64_t>(in.integer(field), n - 1));
+  const int64_t d = in.integer(field);
   if (d > n - 1)
     throw InputRejected(std::string("field '") + field + "': degree " + std::to_string(d) +
                         " needs at least " + std::to_string(d + 1) + " " + what + ", got " +
@@ -121,7 +121,7 @@ Value build_interpolate_surface(const BuildInputs& in) {
 void register_curve_surface_ops(OperationRegistry& r) {
   r.add({.name = "bspline", .menu = Menu::ThreeD, .result = Kind::Curve,
          .fields = {ref_list("control", kPoint, 2, 1000, "control points"),
-                    settable(optional(integer("degree", 1, 25, "default 3, at most n-1")))},
+                    settable(defaulted(integer("degree", 1, 25, "default 3, at most n-1"), int64_t{3}))},
          .build = build_bspline,
          .help = "Clamped B-spline with uniform interior knots on [0, 1]."});
   r.add({.name = "interpolate", .menu = Menu::ThreeD, .result = Kind::Curve,
@@ -129,8 +129,8 @@ void register_curve_surface_ops(OperationRegistry& r) {
          .build = build_interpolate, .help = "Cubic B-spline through the points in order."});
   r.add({.name = "nurbs_surface", .menu = Menu::ThreeD, .result = Kind::Surface,
          .fields = {ref_grid("control", kPoint, 2, 64, "rows of control points"),
-                    settable(optional(integer("degree_u", 1, 25))),
-                    settable(optional(integer("degree_v", 1, 25))),
+                    settable(defaulted(integer("degree_u", 1, 25, "default 3, at most rows-1"), int64_t{3})),
+                    settable(defaulted(integer("degree_v", 1, 25, "default 3, at most columns-1"), int64_t{3})),
                     optional(make_field("weights", FieldType::NumberGrid))},
          .build = build_nurbs_surface,
          .help = "NURBS surface with clamped uniform knots on [0, 1]^2."});

@@ -65,6 +65,12 @@ inline FieldSpec optional(FieldSpec f) {
   f.required = false;
   return f;
 }
+/// An optional field with the value that a command leaving it out gets.
+inline FieldSpec defaulted(FieldSpec f, FieldValue value) {
+  f.required = false;
+  f.default_value = std::move(value);
+  return f;
+}
 /// Marks a field changeable by `set`.
 inline FieldSpec settable(FieldSpec f) {
   f.settable = true;

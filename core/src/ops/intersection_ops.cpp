@@ -232,7 +232,7 @@ Value build_intersect(const BuildInputs& in) {
   }
   // The index is taken modulo the number of parts, so that a PIP button can
   // cycle through them and a scene written for another splitting stays defined.
-  const auto index = static_cast<std::size_t>(in.integer_or("index", 0)) % parts.size();
+  const auto index = static_cast<std::size_t>(in.integer("index")) % parts.size();
   return parts[index];
 }
 
@@ -242,7 +242,7 @@ void register_intersection_ops(OperationRegistry& r) {
   r.add({.name = "intersect", .menu = Menu::Intersect, .result = Kind::Curve,
          .fields = {ref_list("of", KindSet{Kind::Line} | kCurveKinds | kSurfaceKinds, 2, 2,
                              "two objects"),
-                    settable(optional(integer("index", 0, 1000, "which part (modulo the number of parts), default 0")))},
+                    settable(defaulted(integer("index", 0, 1000, "which part (modulo the number of parts), default 0"), int64_t{0}))},
          .build = build_intersect,
          .help = "The index-th part of the intersection (point, line, circle or curve); it "
                  "follows its branch when the inputs move."});

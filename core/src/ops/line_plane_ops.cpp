@@ -88,7 +88,7 @@ Value build_tangent_plane(const BuildInputs& in) {
 Value build_common_tangent(const BuildInputs& in) {
   const auto cs = in.refs("circles");
   const auto &k1 = std::get<CircleValue>(*cs[0]), &k2 = std::get<CircleValue>(*cs[1]);
-  const int64_t index = in.integer_or("index", 0);
+  const int64_t index = in.integer("index");
   const double scale = std::max({1.0, k1.radius, k2.radius, (k2.center - k1.center).norm()});
   if (k1.normal.cross(k2.normal).norm() > 1e-9 ||
       std::abs((k2.center - k1.center).dot(k1.normal)) > 1e-9 * scale)
@@ -148,7 +148,7 @@ void register_line_plane_ops(OperationRegistry& r) {
          .build = build_tangent_plane, .help = "Tangent plane of a surface at a point on it."});
   r.add({.name = "common_tangent", .menu = Menu::TwoD, .result = Kind::Line,
          .fields = {ref_list("circles", kCircle, 2, 2, "two coplanar circles"),
-                    settable(optional(integer("index", 0, 3, "0, 1 outer; 2, 3 inner")))},
+                    settable(defaulted(integer("index", 0, 3, "0, 1 outer; 2, 3 inner"), int64_t{0}))},
          .build = build_common_tangent,
          .help = "Common tangent of two coplanar circles (index 0, 1 outer, 2, 3 inner)."});
 }

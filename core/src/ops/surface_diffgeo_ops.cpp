@@ -62,7 +62,7 @@ void register_surface_diffgeo_ops(OperationRegistry& r) {
          .fields = {ref("surface", kSurfaceKinds), ref("point", kPoint, "a point on the surface")},
          .build = build_surface_frame,
          .help = "Frame x_u/|x_u|, N, N x tangent at a surface point."});
-  r.add({.name = "meusnier_sphere", .menu = Menu::Diffgeo, .result = Kind::Sphere,
+  r.add({.name = "meusnier_sphere", .title = "Meusnier sphere", .menu = Menu::Diffgeo, .result = Kind::Sphere,
          .fields = {ref("surface", kSurfaceKinds), ref("point", kPoint, "a point on the surface"),
                     ref("direction", kDirections, "a tangent line or a curve through the point")},
          .build = build_meusnier_sphere,

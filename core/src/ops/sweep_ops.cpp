@@ -26,12 +26,12 @@ Value build_helix(const BuildInputs& in) {
   const auto& axis = in.ref_as<LineValue>("axis");
   return CurveValue{std::make_shared<HelixCurve>(axis.point, axis.direction,
                                                  point_of(in.ref("point")), screw_parameter(in),
-                                                 in.number_or("angle", 720) * kRadians)};
+                                                 in.number("angle") * kRadians)};
 }
 
 Value build_helical_sweep(const BuildInputs& in) {
   const auto& axis = in.ref_as<LineValue>("axis");
-  const double c = screw_parameter(in), angle = in.number_or("angle", 360) * kRadians;
+  const double c = screw_parameter(in), angle = in.number("angle") * kRadians;
   const Value& profile = in.ref("profile");
   if (auto* p = std::get_if<PointValue>(&profile))
     return CurveValue{std::make_shared<HelixCurve>(axis.point, axis.direction, p->point, c, angle)};
@@ -45,7 +45,7 @@ Value build_helical_sweep(const BuildInputs& in) {
 Value build_revolve(const BuildInputs& in) {
   const auto& axis = in.ref_as<LineValue>("axis");
   return SurfaceValue{std::make_shared<HelicalSweepSurface>(
-      as_curve(in.ref("profile")), motion_about(axis, 0.0), in.number_or("angle", 360) * kRadians)};
+      as_curve(in.ref("profile")), motion_about(axis, 0.0), in.number("angle") * kRadians)};
 }
 
 Value build_general_sweep(const BuildInputs& in) {
@@ -58,8 +58,9 @@ Value build_general_sweep(const BuildInputs& in) {
 }
 
 FieldSpec angle_field(double default_degrees) {
-  return settable(optional(number("angle", 0, 36000, true,
-                                  "degrees, default " + std::to_string(int(default_degrees)))));
+  return settable(defaulted(number("angle", 0, 36000, true,
+                                   "degrees, default " + std::to_string(int(default_degrees))),
+                            default_degrees));
 }
 FieldSpec parameter_field() {
   return settable(optional(number("parameter", -1e6, 1e6, false, "c: advance per radian (m)")));

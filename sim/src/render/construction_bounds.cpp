@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include <Standard_Failure.hxx>
 
@@ -46,12 +47,12 @@ void add_value(BBox& box, const Value& v) {
       v);
 }
 
-}  // namespace
-
-BBox construction_bounds(const Construction& construction) {
+/// The box of every object, or of those in `only`.
+BBox bounds_of(const Construction& construction, const std::set<std::string, std::less<>>* only) {
   BBox box;
   for (const ObjectView& o : construction.objects()) {
     if (!o.evaluation.defined() || !o.definition.attributes.visible) continue;
+    if (only && !only->count(o.definition.id)) continue;
     if (!is_finite(*o.evaluation.value)) continue;
     try {
       BBox b;
@@ -62,6 +63,15 @@ BBox construction_bounds(const Construction& construction) {
     }
   }
   return box;
+}
+
+}  // namespace
+
+BBox construction_bounds(const Construction& construction) { return bounds_of(construction, nullptr); }
+
+BBox construction_bounds(const Construction& construction, const std::vector<std::string>& ids) {
+  const std::set<std::string, std::less<>> wanted(ids.begin(), ids.end());
+  return bounds_of(construction, &wanted);
 }
 
 DisplayOptions display_options_for(const BBox& box, DisplayOptions o) {

@@ -148,7 +148,20 @@ void emit_geometry(Scene& scene, const ObjectGeometry& g, const Color& object_co
                            .width = 1.0f});
 }
 
-void emit_overlay(Scene& scene, const ObjectGeometry& g, const Color& color) {
+/// The overlay of a highlighted or selected object; with `xray` also a fainter
+/// copy that is not depth tested, for where other objects hide it.
+void emit_overlay(Scene& scene, const ObjectGeometry& g, const Color& color, bool xray = false) {
+  if (xray) {
+    if (g.overlay_mesh)
+      scene.meshes.push_back({.mesh = g.overlay_mesh,
+                              .color = color.with_alpha(0.55f),
+                              .pass = Pass::XRay,
+                              .style = MeshStyle::Wireframe,
+                              .lit = false,
+                              .line_width = 2.0f});
+    if (g.overlay_lines)
+      scene.lines.push_back({.segments = g.overlay_lines, .color = color.with_alpha(0.55f), .width = 2.5f, .pass = Pass::XRay});
+  }
   if (g.overlay_mesh)
     scene.meshes.push_back({.mesh = g.overlay_mesh,
                             .color = color,
@@ -232,13 +245,13 @@ Scene ConstructionSceneBuilder::build(const Construction& construction, const Di
     if (!g) continue;
     ++stats_.objects;
     emit_geometry(scene, *g, object_color(a), o);
-    if (highlight.count(obj.definition.id)) overlays_highlighted.push_back({&*g, kHighlight});
+    if (highlight.count(obj.definition.id)) overlays_highlighted.push_back({&*g, o.highlight_color.value_or(kHighlight)});
     else if (selection.count(obj.definition.id)) overlays_selected.push_back({&*g, kSelection});
     if (o.labels && g->label_anchor && obj.evaluation.kind == Kind::Point)
       scene.labels.push_back({.anchor = *g->label_anchor, .text = obj.definition.id, .pixel_size = 15});
   }
   for (const auto& [g, col] : overlays_selected) emit_overlay(scene, *g, col);
-  for (const auto& [g, col] : overlays_highlighted) emit_overlay(scene, *g, col);
+  for (const auto& [g, col] : overlays_highlighted) emit_overlay(scene, *g, col, o.highlight_xray);
 
   for (const auto& p : display.previews) {
     if (!p.evaluation || !p.evaluation->defined()) continue;

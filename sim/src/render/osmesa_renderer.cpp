@@ -376,6 +376,7 @@ class OsMesaRenderer final : public Renderer {
       glEnable(GL_BLEND);
       glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     }
+    if (pass == Pass::XRay) glDisable(GL_DEPTH_TEST);
     if (pass == Pass::Overlay) {
       glEnable(GL_POLYGON_OFFSET_LINE);
       glEnable(GL_POLYGON_OFFSET_FILL);
@@ -516,6 +517,12 @@ class OsMesaRenderer final : public Renderer {
       else if (d.kind == 1) draw_lines(scene.lines[d.index]);
       else draw_quad(scene.quads[d.index]);
     }
+
+    set_pass_state(Pass::XRay);
+    for (const auto& m : scene.meshes)
+      if (m.pass == Pass::XRay) draw_mesh(m);
+    for (const auto& l : scene.lines)
+      if (l.pass == Pass::XRay) draw_lines(l);
 
     set_pass_state(Pass::Overlay);
     for (const auto& m : scene.meshes)

@@ -5,6 +5,7 @@
 
 #include "c3d/core/errors.h"
 #include "c3d/core/interaction/pose.h"
+#include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/interaction/user_colors.h"
 
 namespace c3d::sim::render {
@@ -42,35 +43,6 @@ SessionOverview overview_of(const journal::JournalReader& reader) {
 
 namespace {
 
-/// Whether feeding the samples to a layer reproduces the session's first
-/// command: then its samples drove it, and the layer can give the UI state.
-bool samples_reproduce_first_command(const journal::JournalReader& reader,
-                                     const interaction::InteractionOptions& options) {
-  Construction scratch;
-  interaction::InteractionOptions io = options;
-  io.record_hashes = false;  // only the commands are compared
-  interaction::InteractionLayer layer(scratch, io);
-  std::optional<std::string> issued;
-  bool answer = false;
-  try {
-    reader.for_each(0, [&](std::size_t, const journal::Record& r) {
-      if (const auto* s = std::get_if<journal::Sample>(&r)) {
-        auto out = layer.feed(*s);
-        if (!issued && !out.commands.empty()) issued = out.commands.front().command.dump();
-        return true;
-      }
-      if (const auto* c = std::get_if<journal::CommandRecord>(&r)) {
-        answer = issued && *issued == c->command.dump();
-        return false;
-      }
-      return true;
-    });
-  } catch (const Error&) {
-    return false;
-  }
-  return answer;
-}
-
 std::optional<Menu> menu_by_name(const std::string& name) {
   for (int i = 0; i <= static_cast<int>(Menu::Edit); ++i)
     if (menu_name(static_cast<Menu>(i)) == name) return static_cast<Menu>(i);
@@ -90,6 +62,9 @@ struct SessionPlayer::Impl {
   const journal::JournalReader& reader;
   PlayerOptions options;
   UiSource ui;
+  /// A session of samples only: what is drawn is what the layer builds from
+  /// them (the shadow), there being no command records to follow.
+  bool derived = false;
   Construction drawn;
   Construction shadow;
   std::unique_ptr<interaction::InteractionLayer> layer;
@@ -103,8 +78,8 @@ struct SessionPlayer::Impl {
   bool reported_mismatch = false;
   std::vector<std::string>* warnings = nullptr;
 
-  Impl(const journal::JournalReader& r, PlayerOptions o, UiSource source)
-      : reader(r), options(std::move(o)), ui(source) {
+  Impl(const journal::JournalReader& r, PlayerOptions o, UiSource source, bool samples_only)
+      : reader(r), options(std::move(o)), ui(source), derived(samples_only && source == UiSource::Layer) {
     if (ui == UiSource::Layer) {
       // The shadow's state hashes are never compared (the journal's commands
       // are verified on the drawn construction): skip computing them.
@@ -151,7 +126,9 @@ struct SessionPlayer::Impl {
     if (ui == UiSource::Layer) {
       try {
         interaction::LayerOutput out = layer->feed(s);
-        for (const auto& c : out.commands) layer_commands[c.seq] = c.command.dump();
+        if (derived) commands_applied += out.commands.size();
+        else
+          for (const auto& c : out.commands) layer_commands[c.seq] = c.command.dump();
         for (const auto& e : out.events)
           if (e.key == "preview") on_preview(e.data);
       } catch (const Error& e) {
@@ -234,10 +211,11 @@ SessionPlayer::SessionPlayer(const journal::JournalReader& reader, PlayerOptions
     if (overview_.samples == 0) ui_ = UiSource::Events;
     else if (overview_.commands == 0) ui_ = UiSource::Layer;
     else
-      ui_ = samples_reproduce_first_command(reader, options.interaction) ? UiSource::Layer
+      ui_ = interaction::samples_drive_commands(reader, options.interaction) ? UiSource::Layer
                                                                           : UiSource::Events;
   }
-  impl_ = std::make_unique<Impl>(reader, std::move(options), ui_);
+  impl_ = std::make_unique<Impl>(reader, std::move(options), ui_,
+                                 overview_.commands == 0 && overview_.samples > 0);
   impl_->warnings = &warnings_;
 }
 
@@ -250,7 +228,9 @@ const journal::ReplayResult& SessionPlayer::advance_to(double t) {
   return impl_->replayer->advance();
 }
 
-const Construction& SessionPlayer::construction() const { return impl_->drawn; }
+const Construction& SessionPlayer::construction() const {
+  return impl_->derived ? impl_->shadow : impl_->drawn;
+}
 
 std::vector<UserView> SessionPlayer::user_views() const {
   std::vector<UserView> out;
@@ -278,7 +258,7 @@ DisplayState SessionPlayer::display_state(std::optional<int64_t> viewer, const D
     if (p.evaluated_at != impl_->commands_applied) {  // the construction changed: evaluate again
       p.evaluated_at = impl_->commands_applied;
       try {
-        p.evaluation = std::make_shared<const Evaluation>(impl_->drawn.preview(p.command));
+        p.evaluation = std::make_shared<const Evaluation>(construction().preview(p.command));
       } catch (const Error&) {
         p.evaluation.reset();
       }

@@ -22,14 +22,43 @@ const SliderSpec* slider_of(const std::string& field) {
   return nullptr;
 }
 
-/// The language's value of a slider field a command leaves out (sweep_ops:
-/// helix 720 degrees, the other sweeps 360). The PIP always gives the slider's
-/// value, so the student sets the slider to it.
-std::optional<double> language_default(const std::string& op, const std::string& field) {
-  if (field != "angle") return std::nullopt;
-  if (op == "helix") return 720.0;
-  if (op == "helical_sweep" || op == "revolve") return 360.0;
+/// The value a field has when a command leaves it out, as a number (the
+/// registry's default). The PIP always gives a slider's value, so for a slider
+/// field the script leaves out the student sets the slider to it.
+std::optional<double> number_default(const FieldSpec& f) {
+  if (const auto* d = std::get_if<double>(&f.default_value)) return *d;
+  if (const auto* i = std::get_if<int64_t>(&f.default_value)) return static_cast<double>(*i);
   return std::nullopt;
+}
+
+/// Whether pen and PIP can give the field a value of the script's: references
+/// by selecting, sliders, the height through the parameter slider, a part's
+/// index with Next.
+bool pip_gives(const OperationSpec& op, const FieldSpec& f) {
+  switch (f.type) {
+    case FieldType::Ref:
+    case FieldType::RefList:
+    case FieldType::RefGrid:
+    case FieldType::RefOrName:
+      return true;
+    case FieldType::Number:
+    case FieldType::Integer:
+      return slider_of(f.name) || (f.name == "height" && slider_of("parameter") && op.field("parameter")) ||
+             (f.name == "index" && f.settable);
+    default:
+      return false;
+  }
+}
+
+/// Whether two evaluations are the same object: the same kind and value
+/// fields to the bit, or both undefined for the same reason.
+bool same_evaluation(const Evaluation& a, const Evaluation& b) {
+  if (a.kind != b.kind || a.defined() != b.defined()) return false;
+  if (!a.defined()) return a.reason == b.reason;
+  ordered_json ja = ordered_json::object(), jb = ordered_json::object();
+  value_to_json(*a.value, ja);
+  value_to_json(*b.value, jb);
+  return ja.dump() == jb.dump();
 }
 
 bool has_slider_field(const ObjectView& o) {
@@ -298,11 +327,29 @@ Vec3 Student::desktop_point_place(std::size_t line, int64_t user, const Vec3& at
   fail(line, "the virtual pen's grid has no free place for this point near its target");
 }
 
+ordered_json Student::without_fields_the_pip_implies(const OperationSpec& op, const ordered_json& cmd) const {
+  ordered_json out = cmd;
+  for (const FieldSpec& f : op.fields) {
+    if (f.required || !out.contains(f.name) || pip_gives(op, f)) continue;
+    ordered_json left_out = out;
+    left_out.erase(f.name);
+    try {
+      if (same_evaluation(reference_.preview(nlohmann::json(out)), reference_.preview(nlohmann::json(left_out))))
+        out = std::move(left_out);
+    } catch (const Error&) {
+      // A command the kernel rejects either way: refused below, with the field named.
+    }
+  }
+  return out;
+}
+
 void Student::create(const ScriptCommand& sc, int64_t user) {
-  const ordered_json& cmd = sc.command;
-  const std::string name = cmd["op"];
+  const std::string name = sc.command["op"];
   const OperationSpec* op = session().registry().find(name);
   if (!op) fail(sc.line, "unknown operation '" + name + "'");
+  // A field that pen and PIP cannot set but that says what they give anyway
+  // (a bspline's "degree": 3 with four control points) is left out.
+  const ordered_json cmd = without_fields_the_pip_implies(*op, sc.command);
   if (cmd.contains("color")) fail(sc.line, "a colour cannot be given with pen and PIP");
   if (cmd.contains("visible") && !cmd["visible"].get<bool>())
     fail(sc.line, "an invisible object cannot be made with pen and PIP");
@@ -381,7 +428,7 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
   for (const SliderSpec& s : interaction::slider_specs()) {
     const FieldSpec* f = op->field(s.field);
     if (!f || sliders.count(s.field)) continue;
-    if (auto d = language_default(name, s.field)) sliders[s.field] = *d;
+    if (auto d = number_default(*f)) sliders[s.field] = *d;
   }
   for (const FieldSpec& f : op->fields)
     if (sliders.count(f.name)) expected[f.name] = sliders[f.name];

@@ -55,6 +55,10 @@ class Student {
   void set_active_layer(int64_t user, int64_t layer);
 
   void create(const ScriptCommand& sc, int64_t user);
+  /// The command without the optional fields pen and PIP cannot set whose
+  /// value is what leaving them out gives (the same object, to the bit).
+  nlohmann::ordered_json without_fields_the_pip_implies(const OperationSpec& op,
+                                                        const nlohmann::ordered_json& cmd) const;
   void create_point(const ScriptCommand& sc, int64_t user);
   /// Desktop mode: the grid point to click for a point near `at` (glued to
   /// `object` if not empty).

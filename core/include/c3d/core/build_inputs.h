@@ -23,7 +23,9 @@ class BuildInputs {
         previous_(previous) {}
 
   const OperationSpec& op() const { return op_; }
+  /// Whether the command gives the field (a default does not count).
   bool has(std::string_view field) const;
+  /// The field's value: the command's, else the field's default value.
   const FieldValue& raw(std::string_view field) const;
 
   /// The referenced object's value; throws Undefined if that object is
@@ -34,8 +36,7 @@ class BuildInputs {
   std::string ref_id(std::string_view field) const;
 
   double number(std::string_view field) const;
-  double number_or(std::string_view field, double fallback) const;
-  int64_t integer_or(std::string_view field, int64_t fallback) const;
+  int64_t integer(std::string_view field) const;
   Vec3 vec3(std::string_view field) const;
   Vec2 vec2(std::string_view field) const;
   const std::string& text(std::string_view field) const;

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,10 @@ struct CommandOutcome {
   std::string id;                // the created, moved, set or deleted object ("" for undo/redo)
   std::vector<std::string> ids;  // every object the command created, changed or removed
 };
+
+/// Whether `op` is one of the editing commands of construction.md (move,
+/// set, delete, undo, redo): they create no object.
+bool is_editing_op(std::string_view op);
 
 class Construction {
  public:

@@ -26,19 +26,6 @@ enum class FieldType : uint8_t {
   NumberGrid, // [[w, ...], ...] finite positive numbers (weights)
 };
 
-struct FieldSpec {
-  std::string name;
-  FieldType type;
-  KindSet kinds;  // for references
-  bool required = true;
-  double min = -1e300, max = 1e300;
-  bool min_exclusive = false;
-  int min_count = 0, max_count = 1 << 20;
-  std::vector<std::string> choices;
-  bool settable = false;  // may be changed by `set`
-  std::string help;
-};
-
 /// A reference resolved at parse time to the slot of the referenced object.
 struct Ref {
   int slot = -1;
@@ -54,5 +41,24 @@ struct Name {
 using FieldValue =
     std::variant<std::monostate, Ref, std::vector<Ref>, std::vector<std::vector<Ref>>, Name,
                  Vec3, Vec2, double, int64_t, bool, std::string, std::vector<std::vector<double>>>;
+
+struct FieldSpec {
+  std::string name;
+  FieldType type;
+  KindSet kinds;  // for references
+  bool required = true;
+  double min = -1e300, max = 1e300;
+  bool min_exclusive = false;
+  int min_count = 0, max_count = 1 << 20;
+  std::vector<std::string> choices;
+  bool settable = false;  // may be changed by `set`
+  std::string help;
+  /// The value an optional field has when a command leaves it out
+  /// (std::monostate: none, its absence means something else, e.g. a circle
+  /// given by a radius or by a point). Builders read it through BuildInputs,
+  /// the PIP and the synthesizer from here: it is written only here.
+  FieldValue default_value;
+};
+
 
 }  // namespace c3d

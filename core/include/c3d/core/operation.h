@@ -30,6 +30,11 @@ std::string_view menu_name(Menu m);
 
 struct OperationSpec {
   std::string name;
+  /// The operation's result as people name it in a sentence (reports, the
+  /// grader's diagnoses, `c3d ops`): "curvature centre", "Frenet frame". The
+  /// registry makes it from the name ("curvature_circle" -> "curvature
+  /// circle") when it is empty.
+  std::string title;
   Menu menu = Menu::Construct;
   Kind result;  // declared kind (what an undefined object reports)
   std::vector<FieldSpec> fields;

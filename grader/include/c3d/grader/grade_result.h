@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "c3d/grader/process_metrics.h"
+
 namespace c3d::grader {
 
 enum class TaskStatus { Correct, Static, Wrong, Missing };
@@ -46,6 +48,7 @@ struct SessionResult {
   uint64_t work = 0;             // work units spent (docs/grader.md "Untrusted sessions")
   std::vector<TaskResult> tasks;
   std::string session_digest;    // SHA-256 of the file
+  ProcessMetrics process;        // how the student worked (empty when not graded)
 
   bool all_correct() const;
 };

@@ -7,6 +7,7 @@
 // student and exercise. Schema in docs/grader.md "Gradebook".
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ class GradebookError : public Error {
   using Error::Error;
 };
 
+/// How the attempt went (process metrics), over the session's users.
+struct GradebookProcess {
+  double time_on_task = 0, idle_time = 0;  // seconds
+  int64_t commands = 0, undos = 0, redos = 0, drags = 0, pip_errors = 0;
+};
+
 /// One row of the class overview: a student's latest attempt at an exercise.
 struct GradebookEntry {
   std::string student, exercise, title;
@@ -33,6 +40,7 @@ struct GradebookEntry {
   double score = 0, max_score = 0;
   std::vector<std::pair<std::string, std::string>> tasks;  // name, status
   std::vector<std::string> notes;                          // per task
+  std::optional<GradebookProcess> process;                 // none: not graded, or stored by an older c3d-grade
 };
 
 class Gradebook {

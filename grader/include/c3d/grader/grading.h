@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "c3d/core/construction.h"
+#include "c3d/core/journal/journal_store.h"
 #include "c3d/core/value.h"
 #include "c3d/grader/exercise.h"
 #include "c3d/grader/grade_result.h"
@@ -52,6 +53,11 @@ PreparedExercise prepare_exercise(Exercise exercise);
 /// in the given position (for pictures).
 SessionResult grade_session(const PreparedExercise& exercise, const std::string& path,
                             const GradeLimits& limits = {},
+                            std::shared_ptr<Construction>* final_state = nullptr);
+/// The same for a journal already open (a session being recorded, a journal
+/// in memory): `student` unless the header names one; path and digest empty.
+SessionResult grade_journal(const PreparedExercise& exercise, const journal::JournalReader& reader,
+                            const std::string& student, const GradeLimits& limits = {},
                             std::shared_ptr<Construction>* final_state = nullptr);
 
 }  // namespace c3d::grader

@@ -2,9 +2,10 @@
 // The teachers' report (issue 7, item 5): `DIR/index.html` with the class
 // table (score and status per task), and per student `DIR/<student>.html` with
 // each task's status, judged object, error and note, a rendered picture of the
-// final construction with the judged object highlighted (sim's renderer, when
-// the build has it), and an SVG plot of the curvature along the task's curve
-// for curvature tasks.
+// final construction framed on the judged object and its inputs, the object
+// highlighted and drawn through the translucent surfaces that would hide it
+// (sim's renderer), an SVG plot of the curvature along the task's curve for
+// curvature tasks, and how the student worked (process metrics, a timeline).
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ namespace c3d::grader {
 struct ReportOptions {
   bool pictures = true;  // PNGs through the renderer
   int picture_width = 640, picture_height = 480;
+  /// The task's object in its pictures ("#rrggbb"): a colour nothing else is
+  /// drawn in, so that it can be found (and counted) in the picture.
+  std::string highlight_color = "#ff00ff";
 };
 
 /// Writes the report; `finals` as grade_batch gives them. Throws c3d::Error

@@ -78,6 +78,7 @@ struct InteractionOptions {
 struct LayerOutput {
   std::vector<journal::Sample> samples;          // desktop mode: the samples the keys produced
   std::vector<journal::CommandRecord> commands;  // applied, in order, with t, seq, user, hash
+  std::vector<CommandOutcome> outcomes;          // what each of `commands` did, same order
   std::vector<journal::EventRecord> events;      // UI events, in order
   void append(LayerOutput&& other);
 };

@@ -109,6 +109,7 @@ struct OpButton {
   std::optional<std::string> choice;
   std::string name;  // "op:circle", "op:project:xy", "op:circle:center"
   std::optional<std::string> alternative;  // input_mapping.h alternative_buttons()
+  std::string label;  // the text on the button: "circle center", "project xy"
 };
 
 class PipLayout {

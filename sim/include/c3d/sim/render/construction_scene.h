@@ -54,6 +54,10 @@ struct DisplayOptions {
   bool pens = true, pips = true, hmds = true;  // devices of the users
   /// Multiplies the sizes above (points, tubes, arrows) for large or small scenes.
   double size_scale = 1.0;
+  /// The highlight overlay's colour (none: interaction::kHighlightColor, white).
+  std::optional<Color> highlight_color;
+  /// Also draw the highlight, fainter, where other objects hide it (Pass::XRay).
+  bool highlight_xray = false;
 };
 
 /// A preview shown to a user (the PIP's hover preview): drawn dashed or as a
@@ -107,6 +111,8 @@ class ConstructionSceneBuilder {
 /// Box of the construction's visible, defined objects (points, bounded curves,
 /// surfaces, solids; unbounded lines and planes by their points); empty if none.
 BBox construction_bounds(const Construction& construction);
+/// The same for the objects with these ids only (ids not found are skipped).
+BBox construction_bounds(const Construction& construction, const std::vector<std::string>& ids);
 
 /// Options whose sizes (points, tubes, arrows, combs) and grid suit a scene of
 /// this box: size_scale grows with the box's diagonal (1 for 0.5 m), the

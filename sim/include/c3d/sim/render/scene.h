@@ -49,6 +49,8 @@ enum class Pass : uint8_t {
   Opaque,       // depth tested and written
   Transparent,  // after the opaque pass, blended, sorted back to front, depth not written
   Overlay,      // last: highlight and selection wireframes, depth tested with an offset
+  XRay,         // after the transparent pass, before the overlay: blended, not depth tested,
+                // so what it draws shows through what hides it
 };
 
 enum class MeshStyle : uint8_t {

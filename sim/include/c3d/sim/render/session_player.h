@@ -14,7 +14,8 @@
 //     the construction (typed or scripted commands beside free samples).
 // Auto picks Layer when the session holds samples and each of its command
 // records was issued by a user's pen ("user" set and a hash recorded), else
-// Events. Nothing reads a clock: the same session and times give the same
+// Events. A session of samples only has no command records to follow: the
+// construction drawn is then the one the layer builds from the samples. Nothing reads a clock: the same session and times give the same
 // states.
 #include <cstdint>
 #include <map>

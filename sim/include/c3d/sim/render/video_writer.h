@@ -1,7 +1,9 @@
 #pragma once
-// Writing frames to a video file with OpenCV's VideoWriter (MPEG-4 Part 2,
-// fourcc "mp4v", which Debian's OpenCV 4.6 writes through FFmpeg). Video files
-// are not byte-compared (encoders may embed versions); the PNG frames are.
+// Writing frames to a video file with OpenCV's VideoWriter: H.264 (fourcc
+// "avc1", which Chromium and Firefox play; Debian's OpenCV 4.6 writes it
+// through FFmpeg), else MPEG-4 Part 2 ("mp4v") with a warning, for an odd
+// frame size or an OpenCV without an H.264 encoder. Video files are not
+// byte-compared (encoders may embed versions); the PNG frames are.
 #include <memory>
 #include <string>
 
@@ -28,6 +30,7 @@ class VideoWriter {
   std::string path_;
   int width_, height_;
   std::size_t frames_ = 0;
+  std::string codec_, warning_;
 };
 
 }  // namespace c3d::sim::render
