@@ -111,7 +111,8 @@ std::string seconds(double t) {
 
 /// "user 0: 41.2 s on task (idle 12.0 s in 1 period), 14 commands (8 creating, ...)".
 void print_metrics(const journal::JournalReader& reader) {
-  std::cout << "process metrics (idle: gaps over " << journal::ActivityOptions().idle_after << " s):\n";
+  std::cout << std::defaultfloat << std::setprecision(6) << "process metrics (idle: gaps over "
+            << journal::ActivityOptions().idle_after << " s):\n";
   const auto users = interaction::session_activity(reader);
   if (users.empty()) std::cout << "  no commands or UI events\n";
   for (const auto& a : users) {

@@ -1,5 +1,5 @@
 #pragma once
-// Mistake diagnosis (issue 7, item 3): the student's object compared with the
+// Mistake diagnosis: the student's object compared with the
 // likely confusions of the task's concept, evaluated on the given objects in
 // the given position: the other planes of the Frenet frame, curvature centre
 // and Meusnier point, tangent / principal normal / binormal, the same object at

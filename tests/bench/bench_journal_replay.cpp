@@ -1,5 +1,5 @@
 // Replay speed of a 10-minute, 3-user, 120 Hz session without rendering
-// (issue 4, goal <= 0.5 s): the SQLite journal opened, every sample decoded
+// (goal <= 0.5 s): the SQLite journal opened, every sample decoded
 // and handed to a sink, every command applied to a construction.
 // docs/benchmarks.md "Journal".
 #include <benchmark/benchmark.h>

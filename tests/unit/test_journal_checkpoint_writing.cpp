@@ -1,4 +1,4 @@
-// Checkpoints written while recording and importing (issue 4 item 1, docs/
+// Checkpoints written while recording and importing (docs/
 // journal.md "Checkpoints"): the recorder and `c3d journal import` of a
 // session without checkpoints write one after every Nth command, the same
 // bytes a live capture gives, covered by the digest chain; a seek then

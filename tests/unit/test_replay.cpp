@@ -1,4 +1,4 @@
-// Replay of recorded sessions (issue 4 item 6): every recorded hash
+// Replay of recorded sessions : every recorded hash
 // reproduced through undo and redo, the first divergence named (altered hash,
 // altered command, rejected command), --until / --until-seq stopping at the
 // right record, samples and events handed to their sinks in order, time

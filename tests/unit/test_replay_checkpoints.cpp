@@ -1,4 +1,4 @@
-// Checkpoints (issue 4 item 6, seek): a restored construction has the
+// Checkpoints (seek): a restored construction has the
 // captured state hash, and every later command - undos reaching before the
 // checkpoint and drags continuing across it included - gives the recorded
 // hashes; seeking starts from the latest checkpoint before the stop; corrupt

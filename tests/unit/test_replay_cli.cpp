@@ -1,4 +1,4 @@
-// `c3d replay SESSION` (issue 4 item 6): prints the final construction like
+// `c3d replay SESSION` : prints the final construction like
 // `c3d eval`; --verify exits 1 naming the first differing record; --until and
 // --until-seq stop there; two processes print the same; usage errors exit 2.
 #include <gtest/gtest.h>

@@ -5,8 +5,8 @@
 // reprojection error over all visible corners wins and is refined by
 // Levenberg-Marquardt on all of them, each corner weighted by the lengths of
 // its two edges in the image (weighted_pose_refinement.h): a tag seen at a
-// grazing angle counts less across its short edges. On the closed loop that
-// took the worst pen pose from 2.31 mm to 1.38 mm. A tag that still does not
+// grazing angle counts less across its short edges (docs/ar.md has the
+// closed loop's pen pose errors with and without). A tag that still does not
 // fit (outlier_tag_rms_px) is dropped and the rest fitted again.
 //
 // A tracker knows the rig's pose in the previous frame: refined from there, a

@@ -1,5 +1,5 @@
 #pragma once
-// The gradebook (issue 7, item 4): one SQLite file holding students (from the
+// The gradebook: one SQLite file holding students (from the
 // session header's `student`), exercises (by id and file digest), gradings (one
 // per c3d-grade run), attempts (one per session graded) and task results.
 // Nothing is updated or deleted: re-grading adds a grading with new attempts,

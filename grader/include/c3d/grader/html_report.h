@@ -1,5 +1,5 @@
 #pragma once
-// The teachers' report (issue 7, item 5): `DIR/index.html` with the class
+// The teachers' report: `DIR/index.html` with the class
 // table (score and status per task), and per student `DIR/<student>.html` with
 // each task's status, judged object, error and note, a rendered picture of the
 // final construction framed on the judged object and its inputs, the object

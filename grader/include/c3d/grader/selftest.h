@@ -1,7 +1,7 @@
 #pragma once
 // The exercise self-test (STACK's question tests): a session that solves the
 // exercise by its reference constructions must grade `correct`, one that
-// places each answer by eye must grade `static` (issue 7, item 6).
+// places each answer by eye must grade `static`.
 #include <string>
 #include <vector>
 
