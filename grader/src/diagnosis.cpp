@@ -64,9 +64,9 @@ std::vector<Confusion> curve_point_confusions(const json& e) {
   if (op == "tangent" || op == "curvature_axis") {
     same_kind_ops({"tangent", "curvature_axis"});
     out.push_back({{c_center, {{"op", "line"}, {"through", json::array({e["point"], "__cc"})}, {"id", "__cand"}}},
-                   "this is the principal normal" + at + " (the line through it and the curvature centre), not the " + names.at(op)});
+                   "this is the principal normal" + at + " (the line through it and the curvature centre), not the " + title_of(op)});
     out.push_back({{c_plane, {{"op", "line_normal_to_plane"}, {"plane", "__cp"}, {"point", e["point"]}, {"id", "__cand"}}},
-                   "this is the binormal" + at + ", not the " + names.at(op)});
+                   "this is the binormal" + at + ", not the " + title_of(op)});
   }
   if (op == "osculating_sphere") {
     out.push_back({{c_center, {{"op", "sphere"}, {"center", "__cc"}, {"point", e["point"]}, {"id", "__cand"}}},

@@ -1,5 +1,6 @@
 #include "picture.h"
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -42,8 +43,17 @@ bool render_picture(const Construction& c, const std::string& object_id, const P
     }
     if (!renderer) renderer = r::make_renderer(r::Backend::OSMesa);
     const PictureFocus focus = picture_focus(c, object_id);
+    const BBox whole = r::construction_bounds(c);
     BBox box = focus.framed.empty() ? BBox() : r::construction_bounds(c, focus.framed);
-    if (box.is_empty()) box = r::construction_bounds(c);
+    if (box.is_empty()) box = whole;
+    // A point without inputs framed alone would fill the picture with
+    // nothing around it: the view spans at least a quarter of the whole.
+    const double least = 0.25 * whole.diagonal();
+    if (!whole.is_empty() && box.diagonal() < least) {
+      const Vec3 center = 0.5 * (box.min + box.max);
+      box.add(center + Vec3::Constant(least / (2 * std::sqrt(3.0))));
+      box.add(center - Vec3::Constant(least / (2 * std::sqrt(3.0))));
+    }
     r::ConstructionSceneBuilder builder;
     r::DisplayState display;
     display.highlight = focus.highlighted;

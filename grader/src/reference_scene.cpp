@@ -8,7 +8,7 @@ std::vector<std::string> place_given(Construction& c, const GivenPositions& posi
   std::vector<std::string> failed;
   for (const auto& [id, p] : positions) {
     auto o = c.find(id);
-    if (!o || !is_movable_op(o->definition.op->name)) {
+    if (!o || !o->definition.op->move) {  // free and glued points: what the registry gives a mover
       failed.push_back(id);
       continue;
     }

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kWidth = 320, kHeight = 240;
-constexpr int kMinimumPixels = 30;  // a point of the smallest size at this picture size covers about 40
+constexpr int kMinimumPixels = 20;  // the smallest object, a point framed with its inputs, covers about 35
 
 /// The pixels within 40 of the highlight colour (#ff00ff) in each channel, and their box.
 struct Highlight {

@@ -23,6 +23,10 @@ class VideoWriter {
   /// Finishes the file (also done by the destructor).
   void close();
   std::size_t frames() const { return frames_; }
+  /// The codec written: "avc1" (H.264) or "mp4v".
+  const std::string& codec() const { return codec_; }
+  /// Why the video is not H.264 ("" when it is).
+  const std::string& warning() const { return warning_; }
 
  private:
   struct Impl;
