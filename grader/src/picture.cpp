@@ -1,5 +1,6 @@
 #include "picture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -63,7 +64,23 @@ bool render_picture(const Construction& c, const std::string& object_id, const P
     display.options.surface_opacity = style.surface_opacity;
     display.options.highlight_color = r::Color::from_hex(style.highlight_color);
     display.options.highlight_xray = true;
-    const r::Scene scene = builder.build(c, display);
+    r::Scene scene = builder.build(c, display);
+    // The highlight two and a half times as thick as in a view: a frame's
+    // short axes, seen from afar, then still show.
+    const r::Color highlight = *display.options.highlight_color;
+    auto is_highlight = [&](const r::Color& col) {
+      return col.r == highlight.r && col.g == highlight.g && col.b == highlight.b;
+    };
+    for (auto& m : scene.meshes)
+      if ((m.pass == r::Pass::Overlay || m.pass == r::Pass::XRay) && is_highlight(m.color)) m.line_width *= 2.5f;
+    for (auto& l : scene.lines)
+      if ((l.pass == r::Pass::Overlay || l.pass == r::Pass::XRay) && is_highlight(l.color)) l.width *= 2.5f;
+    // Hundreds of labels (a surface placed through a grid of points) hide
+    // everything: then only the framed objects are named.
+    if (scene.labels.size() > 30)
+      std::erase_if(scene.labels, [&](const r::Label& label) {
+        return std::find(focus.framed.begin(), focus.framed.end(), label.text) == focus.framed.end();
+      });
     const r::Camera camera = r::frame_bounds(box, r::Intrinsics::from_vertical_fov(45, style.width, style.height));
     r::write_png(renderer->render(scene, camera), png_path);
     return true;

@@ -6,6 +6,7 @@
 // with it.
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "c3d/core/operation_registry.h"
@@ -265,23 +266,24 @@ TEST_P(SynthEveryOperation, AFieldGivenAtItsDefaultIsPerformedWhenItGivesTheSame
     if (value.is_null()) continue;
     auto command = nlohmann::ordered_json::parse(it->second);
     command[f.name] = value;
-    const Script with_default = script_of(case_script(command.dump()), name);
+    // The kernel may refuse the default given explicitly (degree 3 of a grid
+    // of three rows: left out, it is lowered to 2); then there is no script.
+    std::optional<Script> with_default;
+    try {
+      with_default = script_of(case_script(command.dump()), name);
+    } catch (const ScriptError&) {
+      continue;
+    }
     command.erase(f.name);
     const Script left_out = script_of(case_script(command.dump()), name);
-    // Whether the kernel makes the same object of both (a bspline's degree 3
-    // is lowered to n - 1 only when the field is left out).
-    std::unique_ptr<Construction> a, b;
-    try {
-      a = evaluate(with_default);
-    } catch (const Error&) {
-    }
-    b = evaluate(left_out);
+    // Whether the kernel makes the same object of both.
+    const auto a = evaluate(*with_default), b = evaluate(left_out);
     std::map<std::string, std::string> same_ids;
     for (const ObjectView& o : b->objects()) same_ids[o.definition.id] = o.definition.id;
-    const bool same = a && !compare_constructions(*a, *b, same_ids);
+    const bool same = !compare_constructions(*a, *b, same_ids);
     MemoryJournal journal;
     try {
-      const SynthResult r = synthesize(with_default, {}, journal);
+      const SynthResult r = synthesize(*with_default, {}, journal);
       EXPECT_TRUE(same) << name << "." << f.name << " = " << value << " was performed, but it is not what the PIP gives";
       EXPECT_TRUE(r.exact) << name << "." << f.name;
       const LayerReplay replay = replay_samples(journal.records);
@@ -289,7 +291,7 @@ TEST_P(SynthEveryOperation, AFieldGivenAtItsDefaultIsPerformedWhenItGivesTheSame
       EXPECT_FALSE(difference) << name << "." << f.name << ": " << *difference;
     } catch (const ScriptError& e) {
       EXPECT_FALSE(same) << name << "." << f.name << " = " << value << ": " << e.what();
-      if (!same && a) EXPECT_NE(std::string(e.what()).find("'" + f.name + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("'" + f.name + "'"), std::string::npos) << e.what();
     }
   }
 }
