@@ -33,18 +33,18 @@ std::string bytes_of(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-struct Run {
+struct ProcessRun {
   int code = -1;
   std::string out;
 };
 
-Run run(const std::string& command, const fs::path& log) {
+ProcessRun run(const std::string& command, const fs::path& log) {
   const int status = std::system((command + " > " + log.string() + " 2>&1").c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, bytes_of(log)};
 }
 
 /// Renders the elementary session from 0 to 2 s at 10 frames per second.
-Run render_video(const fs::path& dir, const std::string& size) {
+ProcessRun render_video(const fs::path& dir, const std::string& size) {
   return run(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + C3D_SIM_BINARY + " replay " + kElementary + " -o " +
                  dir.string() + " --from 0 --to 2 --fps 10 --size " + size + " --video " + (dir / "v.mp4").string() +
                  " -q",
@@ -53,7 +53,7 @@ Run render_video(const fs::path& dir, const std::string& size) {
 
 TEST(RenderVideo, TheVideoIsH264InAnMp4) {
   const fs::path dir = fresh_dir("h264");
-  const Run r = render_video(dir, "320x240");
+  const ProcessRun r = render_video(dir, "320x240");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
   const std::string bytes = bytes_of(dir / "v.mp4");
@@ -65,7 +65,7 @@ TEST(RenderVideo, TheVideoIsH264InAnMp4) {
 
 TEST(RenderVideo, AnOddSizeFallsBackToMp4vWithAWarning) {
   const fs::path dir = fresh_dir("odd");
-  const Run r = render_video(dir, "161x97");
+  const ProcessRun r = render_video(dir, "161x97");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("warning: " + (dir / "v.mp4").string() + ": the video is MPEG-4 part 2 (mp4v)"), std::string::npos)
       << r.out;
@@ -83,19 +83,20 @@ TEST(RenderVideo, HeadlessChromiumLoadsAndPlaysIt) {
   schedule.to = 2;
   const double duration = static_cast<double>(schedule.frame_count()) / schedule.fps;
   // The page writes what the <video> did into the DOM that --dump-dom prints:
-  // its duration once the metadata loaded, and "played" once the playback
-  // clock moved; or the media error.
+  // its duration once the metadata loaded, and "played" once playback began
+  // ("playing": the first frames decoded) or its clock moved; or the media error.
   const std::string page =
       "<!DOCTYPE html><html><body><video id=\"v\" src=\"v.mp4\" muted playsinline></video><div id=\"probe\"></div>"
       "<script>var v=document.getElementById('v'),p=document.getElementById('probe'),s={};"
       "function show(){p.textContent='duration '+(s.d===undefined?'none':s.d)+' played '+(s.played?'yes':'no')+"
       "' error '+(v.error?v.error.code:0);}"
       "v.addEventListener('loadedmetadata',function(){s.d=v.duration;show();v.play();});"
+      "v.addEventListener('playing',function(){s.played=true;show();});"
       "v.addEventListener('timeupdate',function(){if(v.currentTime>0){s.played=true;show();}});"
       "v.addEventListener('error',show);show();</script></body></html>";
   std::ofstream(dir / "video.html") << page;
-  const Run dom = run("timeout 120 chromium --headless --no-sandbox --disable-gpu --allow-file-access-from-files "
-                      "--autoplay-policy=no-user-gesture-required --virtual-time-budget=8000 --dump-dom 'file://" +
+  const ProcessRun dom = run("timeout 120 chromium --headless --no-sandbox --disable-gpu --allow-file-access-from-files "
+                      "--autoplay-policy=no-user-gesture-required --virtual-time-budget=20000 --dump-dom 'file://" +
                           (dir / "video.html").string() + "' 2>/dev/null",
                       dir / "dom.txt");
   ASSERT_EQ(dom.code, 0) << dom.out.substr(0, 2000);

@@ -100,7 +100,8 @@ TEST_F(SynthCli, CommandsThePipCannotGiveAreNamedAndLeaveNoFile) {
   };
   const Case cases[] = {
       {R"({"op":"sphere","id":"s","center":"A","radius":0.2})", "'radius' of sphere"},
-      {R"({"op":"bspline","id":"b","control":["A","B","C"],"degree":2})", "'degree' of bspline"},
+      // Three control points: the PIP gives degree 2 (3 lowered to n - 1), so only another is refused.
+      {R"({"op":"bspline","id":"b","control":["A","B","C"],"degree":1})", "'degree' of bspline"},
       {R"({"op":"point","id":"Q","at":[0.1,0,0],"color":"#00ff00"})", "colour"},
       {R"({"op":"helix","id":"h","axis":"l","point":"C","parameter":0.0125})", "parameter slider"},
   };
