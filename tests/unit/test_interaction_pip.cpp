@@ -570,8 +570,8 @@ TEST(InteractionPip, SliderValuesAreExactDecimals) {
 
 namespace {
 
-// docs/interaction.md lists every button (its tables are generated from the
-// registry: regenerate them when an operation is added).
+// docs/interaction.md lists every button by its label (its tables are what
+// `c3d ops --markdown` makes: test_operation_docs.cpp compares them whole).
 TEST(InteractionPip, DocsListEveryButton) {
   std::ifstream in(std::string(C3D_SOURCE_DIR) + "/docs/interaction.md");
   ASSERT_TRUE(in) << "docs/interaction.md";
@@ -580,8 +580,7 @@ TEST(InteractionPip, DocsListEveryButton) {
   for (c3d::Menu m : layout.bar()) {
     EXPECT_NE(doc.find("### " + std::string(c3d::menu_name(m))), std::string::npos);
     for (const auto& b : layout.buttons(m)) {
-      const auto suffix = b.choice ? b.choice : b.alternative;
-      const std::string row = "| " + b.op->name + (suffix ? " " + *suffix : "") + " | " +
+      const std::string row = "| " + b.label + " | " +
                               c3d::interaction::describe_inputs(*b.op, b.choice, b.alternative) +
                               " |";
       EXPECT_NE(doc.find(row), std::string::npos) << row;
