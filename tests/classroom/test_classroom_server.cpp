@@ -249,6 +249,20 @@ TEST(ClassroomServer, AStoppedServerClosesItsJournalsAndARestartReopensTheRooms)
     const auto rep = journal::verify_journal(reader, journal::VerifyOptions{key});
     EXPECT_TRUE(rep.intact && rep.closed) << rep.message;
   }
+  {
+    // The grader holding the class key takes the room's journal as recorded by the server.
+    c3d::test::TempDir outdir;
+    const std::string out = (outdir.path() / "grade.json").string();
+    const std::string cmd = std::string(C3D_GRADE_BINARY) + " " + two_cylinders_exercise() + " " +
+                            (data.path() / "rooms" / "r.sqlite").string() + " --key-file " +
+                            (data.path() / "class.key").string() + " --require-signed --json > " + out;
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    const auto text = c3d::test::read_file(out);
+    const auto j = json::parse(text);
+    EXPECT_EQ(j["sessions"][0]["verification"]["status"], "verified") << text;
+    EXPECT_EQ(j["sessions"][0]["verification"]["recorder"].get<std::string>().rfind("c3d-class serve", 0), 0u);
+    EXPECT_EQ(j["sessions"][0]["verification"]["place"], "r");
+  }
   RunningServer again(data.path());
   const auto rooms = http_request(again.port(), http::verb::get, "/api/rooms", again.token()).json();
   ASSERT_EQ(rooms.size(), 1u);

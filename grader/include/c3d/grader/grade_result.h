@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "c3d/grader/session_verification.h"
+#include "c3d/grader/process_metrics.h"
 
 namespace c3d::grader {
 
@@ -49,6 +50,7 @@ struct SessionResult {
   std::vector<TaskResult> tasks;
   std::string session_digest;    // SHA-256 of the file
   SessionVerification verification;  // against the class key (not checked without one)
+  ProcessMetrics process;        // how the student worked (empty when not graded)
 
   bool all_correct() const;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The gradebook (issue 7, item 4): one SQLite file holding students (from the
+// The gradebook: one SQLite file holding students (from the
 // session header's `student`), exercises (by id and file digest), gradings (one
 // per c3d-grade run), attempts (one per session graded) and task results.
 // Nothing is updated or deleted: re-grading adds a grading with new attempts,
@@ -7,6 +7,7 @@
 // student and exercise. Schema in docs/grader.md "Gradebook".
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ class GradebookError : public Error {
   using Error::Error;
 };
 
+/// How the attempt went (process metrics), over the session's users.
+struct GradebookProcess {
+  double time_on_task = 0, idle_time = 0;  // seconds
+  int64_t commands = 0, undos = 0, redos = 0, drags = 0, pip_errors = 0;
+};
+
 /// One row of the class overview: a student's latest attempt at an exercise.
 struct GradebookEntry {
   std::string student, exercise, title;
@@ -36,6 +43,7 @@ struct GradebookEntry {
   /// How the session was verified (session_verification.h's names; "" for
   /// an attempt recorded before the gradebook kept it) and why.
   std::string verification, verification_message;
+  std::optional<GradebookProcess> process;                 // none: not graded, or stored by an older c3d-grade
 };
 
 class Gradebook {
