@@ -131,6 +131,12 @@ struct Room::Impl {
   std::vector<std::string> state_messages(std::vector<std::string>& binaries) const;
   void send_all(const std::string& message, bool binary);
   std::string users_message(bool all);
+  /// The "welcome" message's common part, for a user or (nullopt) a watcher.
+  ordered_json welcome(std::optional<int64_t> user) const {
+    return {{"type", "welcome"}, {"protocol", 1},         {"room", config.room},
+            {"room_name", config.name}, {"exercise", config.exercise},
+            {"user", user ? ordered_json(*user) : ordered_json(nullptr)}, {"t", now()}};
+  }
   /// The whole state to one client: every object, every user and panel, the tasks.
   void send_state(RoomClient& client, const ordered_json& welcome);
   int64_t user_of(const std::string& name) const;
@@ -305,23 +311,15 @@ int64_t Room::join(const std::string& name, const std::shared_ptr<RoomClient>& c
   }
   ++m.users[name].connections;
   m.clients[client.get()] = client;
-  const interaction::UserView v = m.layer.view(user);
-  m.send_state(*client,
-             {{"type", "welcome"},
-              {"protocol", 1},
-              {"room", config_.room},
-              {"room_name", config_.name},
-              {"exercise", config_.exercise},
-              {"user", user},
-              {"name", name},
-              {"color", v.color},
-              {"placement", m.placements.count(user) ? m.placements[user] : ordered_json(nullptr)},
-              {"t", m.now()},
-              {"panel",
-               {{"half_width", interaction::PanelGeometry::kHalfWidth},
-                {"half_height", interaction::PanelGeometry::kHalfHeight},
-                {"below", interaction::PanelGeometry::kBelow},
-                {"above", interaction::PanelGeometry::kAbove}}}});
+  ordered_json welcome = m.welcome(user);
+  welcome["name"] = name;
+  welcome["color"] = m.layer.view(user).color;
+  welcome["placement"] = m.placements.count(user) ? m.placements[user] : ordered_json(nullptr);
+  welcome["panel"] = {{"half_width", interaction::PanelGeometry::kHalfWidth},
+                      {"half_height", interaction::PanelGeometry::kHalfHeight},
+                      {"below", interaction::PanelGeometry::kBelow},
+                      {"above", interaction::PanelGeometry::kAbove}};
+  m.send_state(*client, welcome);
   m.want_flush(false, m.clock());  // the others see the user come
   return user;
 }
@@ -330,14 +328,7 @@ void Room::watch(const std::shared_ptr<RoomClient>& client) {
   auto& m = *impl_;
   std::lock_guard lock(m.mu);
   m.clients[client.get()] = client;
-  m.send_state(*client,
-             {{"type", "welcome"},
-              {"protocol", 1},
-              {"room", config_.room},
-              {"room_name", config_.name},
-              {"exercise", config_.exercise},
-              {"user", nullptr},
-              {"t", m.now()}});
+  m.send_state(*client, m.welcome(std::nullopt));
 }
 
 void Room::Impl::send_state(RoomClient& client, const ordered_json& welcome) {

@@ -1,5 +1,7 @@
 #include "task_messages.h"
 
+#include "c3d/grader/process_metrics.h"
+
 namespace c3d::classroom {
 
 nlohmann::ordered_json tasks_json(const grader::SessionResult& g) {
@@ -11,7 +13,7 @@ nlohmann::ordered_json tasks_json(const grader::SessionResult& g) {
                      {"earned", t.earned},
                      {"note", t.note}});
   return {{"graded", g.graded}, {"error", g.error}, {"score", g.score}, {"max_score", g.max_score},
-          {"tasks", std::move(tasks)}};
+          {"tasks", std::move(tasks)}, {"process", grader::process_to_json(g.process)}};
 }
 
 nlohmann::ordered_json tasks_message(const grader::SessionResult& g) {

@@ -255,7 +255,7 @@ TEST(ClassroomServer, AStoppedServerClosesItsJournalsAndARestartReopensTheRooms)
     const std::string out = (outdir.path() / "grade.json").string();
     const std::string cmd = std::string(C3D_GRADE_BINARY) + " " + two_cylinders_exercise() + " " +
                             (data.path() / "rooms" / "r.sqlite").string() + " --key-file " +
-                            (data.path() / "class.key").string() + " --require-signed --json > " + out;
+                            (data.path() / "class.key").string() + " --require-signed --json " + out + " > /dev/null";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     const auto text = c3d::test::read_file(out);
     const auto j = json::parse(text);

@@ -10,6 +10,7 @@
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/grader/batch.h"
 #include "c3d/grader/gradebook.h"
+#include "c3d/grader/html_report.h"
 #include "c3d/grader/grading.h"
 #include "c3d/grader/result_output.h"
 #include "c3d/grader/session_verification.h"
@@ -245,6 +246,19 @@ TEST_F(SessionVerificationTest, ABatchWithAKeyGradesOnlyVerifiedSessionsAndSaysS
   const std::string page = test::read_text(dir.file("book-report") + "/index.html");
   EXPECT_NE(page.find("signed: verified"), std::string::npos);
   EXPECT_NE(page.find("NOT VERIFIED: not signed"), std::string::npos);
+
+  // The class report shows each session's verification in the student's row.
+  ReportOptions no_pictures;
+  no_pictures.pictures = false;
+  write_html_report(dir.file("class-report"), prep, results, std::vector<std::shared_ptr<Construction>>(results.size()),
+                    no_pictures);
+  const std::string index = test::read_text(dir.file("class-report") + "/index.html");
+  const auto row_of = [&](const std::string& student) {
+    const auto at = index.find(">" + student + "<");
+    return at == std::string::npos ? std::string() : index.substr(at, index.find("</tr>", at) - at);
+  };
+  EXPECT_NE(row_of("ann").find("signed: verified"), std::string::npos) << index;
+  EXPECT_NE(row_of("bob").find("NOT VERIFIED: not signed"), std::string::npos) << index;
 }
 
 TEST_F(SessionVerificationTest, TheCliRefusesUnsignedSessionsWithExitThreeUnderRequireSigned) {

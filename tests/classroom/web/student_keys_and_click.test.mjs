@@ -80,13 +80,14 @@ await runTest('student: keys move the pen, a click selects a point', async (t) =
     { type: 'pip', user: 0, widgets: [{ name: 1 }, { name: 'x', rect: [0, 0] }, null] }, { type: 'removed', ids: null },
     { type: 'removed', ids: [1, null, 'nothing'] }, { type: 'tasks', tasks: 'x' }, { type: 'welcome-not' }, { error: 'injected error' },
     { binary: btoa('C3DG') }, { binary: btoa('\x43\x33\x44\x47\x01\x00\x00\x00\xff\xff\x01\x00') }];
+  // Where the server has the pen now (read before the junk, which includes a bogus pose of this user).
+  const penBefore = await page.evaluate(() => window.c3d.users().find((u) => u.index === window.c3d.user)?.pen?.pos ?? null);
   await page.evaluate((junk) => { for (const m of junk) window.c3d.inject(m); }, junk);
   t.check(page.errors.length === 0, 'no uncaught error in the page after odd messages', page.errors.join('; '));
   t.check(await page.evaluate(() => window.c3d.drawn('P') && window.c3d.lastError === 'injected error'), 'the scene is still there; an {"error"} is shown');
-  // The server's pen is where the mouse put it; the key moves the rig's pen (kept by the server
-  // apart from the mouse's samples, or following them: either way 1 cm towards the user).
+  // The server's pen is where the mouse put it; the desktop rig follows the user's samples, so the
+  // key moves the pen 1 cm towards the user from there.
   await page.evaluate(() => window.c3d.inject({ type: 'noise' }));
-  const penBefore = await page.evaluate(() => window.c3d.users().find((u) => u.index === window.c3d.user)?.pen?.pos ?? null);
   await page.keyboard.press('ArrowDown');
   const afterJunk = await waitFor(page, 'the pen moving again after the odd messages', (before) => {
     const own = window.c3d.users().find((u) => u.index === window.c3d.user);
@@ -95,7 +96,7 @@ await runTest('student: keys move the pen, a click selects a point', async (t) =
   }, [penBefore]);
   const fromRig = near(afterJunk, [-0.01, -0.4, 0.32], 1e-9);
   const fromMouse = Array.isArray(penBefore) && near(afterJunk, [penBefore[0], penBefore[1] - 0.01, penBefore[2]], 1e-9);
-  t.check(fromRig || fromMouse, 'down: the pen 1 cm towards the user', `${JSON.stringify(afterJunk)} (before ${JSON.stringify(penBefore)}, the rig's (-0.01, -0.4, 0.32))`);
+  t.check(fromMouse && !fromRig, 'down: the pen 1 cm towards the user from where the mouse left it', `${JSON.stringify(afterJunk)} (before ${JSON.stringify(penBefore)}, the rig's (-0.01, -0.4, 0.32))`);
   t.log(fromRig ? 'the key moved the rig\'s own pen (the server keeps it apart from the mouse\'s samples)' : 'the key moved the pen from where the mouse left it');
 
   // The view: a right-drag turns it about a point ahead; the server gets it as the user's hmd pose.

@@ -63,6 +63,14 @@ await runTest('teacher: rooms live, statuses turn correct, watch and replay', as
     return tasks.length === 3 && tasks.every((d) => d.dataset.status === 'correct') && tasks.map((d) => d.textContent);
   }, [room], 30000);
   t.check(statuses.length === 3, 'the table shows the three tasks correct', JSON.stringify(statuses));
+  // How the student worked: the process metrics of the latest grading, with the commands made.
+  const activity = await waitFor(teacher, 'the student\'s process metrics in the table', (room) => {
+    const row = [...document.querySelectorAll('#rooms tbody tr')].find((r) => r.dataset.room === room);
+    const line = row?.querySelector('.activity [data-user="dora"]')?.textContent ?? '';
+    const m = /(\d+) commands/.exec(line);
+    return m && Number(m[1]) >= 3 ? line : false;
+  }, [room], 30000);
+  t.check(/dora: \d+ s, \d+ commands, \d+ undos/.test(activity), 'the metrics name time, commands and undos', activity);
   const watchedIds = ids.filter((id) => made.curvature_radius.id !== id);   // a scalar is not drawn
   await waitFor(teacher, 'the student\'s objects in the live view', (ids) => ids.every((id) => window.c3dTeacher.drawn(id)), [watchedIds]);
   const users = await teacher.evaluate(() => window.c3dTeacher.users().map((u) => ({ index: u.index, name: u.name, pen: Boolean(u.pen), hmd: Boolean(u.hmd) })));

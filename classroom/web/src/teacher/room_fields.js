@@ -28,6 +28,18 @@ export function roomTasks(room) {
   return tasks.filter((t) => t && typeof t.name === 'string').map((t) => ({ name: t.name, status: str(t.status) || '?' }));
 }
 
+// The process metrics of the room's latest grading, per user: {name, time, commands, undos, redos,
+// drags, errors, idle} (time and idle in seconds), by the users' indices.
+export function roomActivity(room) {
+  const users = Array.isArray(room?.tasks?.process?.users) ? room.tasks.process.users : [];
+  const names = new Map(roomUsers(room).map((u) => [u.index, u.name]));
+  return users.filter((u) => u && Number.isInteger(u.user)).map((u) => ({
+    name: names.get(u.user) ?? `user ${u.user}`,
+    time: num(u.time_on_task), commands: num(u.commands), undos: num(u.undos), redos: num(u.redos),
+    drags: num(u.drags), errors: num(u.pip_errors), idle: num(u.idle_time),
+  }));
+}
+
 export function exerciseId(ex) { return typeof ex === 'string' ? ex : str(ex?.exercise ?? ex?.id ?? ex?.name); }
 export function exerciseTitle(ex) { return typeof ex === 'string' ? ex : str(ex?.title) || exerciseId(ex); }
 

@@ -1,5 +1,6 @@
 // The rooms, live: GET /api/rooms every second - who is in, the counts of samples and commands, each
-// task's status - with a button to watch a room and a link to download its journal.
+// task's status, how each student works (time on task, commands, undos, drags, PIP errors, idle
+// time) - with a button to watch a room and a link to download its journal.
 import * as F from './room_fields.js';
 import { el } from './dom.js';
 
@@ -42,6 +43,10 @@ export class RoomsTable {
         u.name, u.connected === false ? ' (away)' : '', ' '));
       const tasks = F.roomTasks(room).map((t) => el('div', { className: `task status-${t.status}`, dataset: { task: t.name, status: t.status } },
         `${t.name}: ${t.status}`));
+      const seconds = (v) => (v === null ? '–' : `${Math.round(v)} s`);
+      const activity = F.roomActivity(room).map((a) => el('div', { className: 'activity', dataset: { user: a.name } },
+        `${a.name}: ${seconds(a.time)}, ${a.commands ?? '–'} commands, ${a.undos ?? '–'} undos, ` +
+        `${a.drags ?? '–'} drags, ${a.errors ?? '–'} PIP errors, idle ${seconds(a.idle)}`));
       return el('tr', { dataset: { room: id } },
         el('td', {}, el('b', {}, F.roomName(room)), el('br'), el('small', {}, id)),
         el('td', { className: 'code' }, F.roomCode(room)),
@@ -49,6 +54,7 @@ export class RoomsTable {
         el('td', { className: 'users' }, users),
         el('td', { className: 'counts' }, `${counts.samples ?? '–'} / ${counts.commands ?? '–'}`),
         el('td', { className: 'tasks' }, tasks),
+        el('td', { className: 'activity' }, activity),
         el('td', {},
           el('button', { type: 'button', className: 'watch', onclick: () => this.onWatch(id) }, 'watch'), ' ',
           el('a', { href: `/api/rooms/${encodeURIComponent(id)}/journal`, className: 'download',
