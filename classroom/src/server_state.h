@@ -56,14 +56,16 @@ struct ServerState {
   ServeOptions options;
   std::string token;
   std::string web_root;
-  net::io_context ioc;
   std::optional<ssl::context> tls;
   std::unique_ptr<Classroom> classroom;
   std::atomic<std::size_t> connections{0};
   JoinThrottle throttle;
   RefusalCounters refused;
+  // Last, so it is destroyed first: the connections its pending handlers
+  // hold go while everything they refer to is still there.
+  net::io_context ioc;
   explicit ServerState(ServeOptions o)
-      : options(std::move(o)), ioc(options.threads), throttle(options.limits.failed_joins_per_minute) {}
+      : options(std::move(o)), throttle(options.limits.failed_joins_per_minute), ioc(options.threads) {}
 };
 
 /// Holds one of the server's connection slots while a connection lives.
