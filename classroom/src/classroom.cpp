@@ -63,13 +63,17 @@ Classroom::Classroom(const ServeOptions& options, RoomFlushScheduler schedule_fl
 
 Classroom::~Classroom() { close(); }
 
+std::string Classroom::room_journal(const std::string& room) const {
+  return (fs::path(options_.data_dir) / "rooms" / (room + ".sqlite")).string();
+}
+
 std::shared_ptr<Room> Classroom::open_room(const RoomEntry& e) {
   RoomConfig c;
   c.room = e.room;
   c.name = e.name;
   c.exercise = e.exercise;
   c.student = e.student;
-  c.journal_path = (fs::path(options_.data_dir) / "rooms" / (e.room + ".sqlite")).string();
+  c.journal_path = room_journal(e.room);
   c.key = key_;
   c.max_users = options_.limits.max_users_per_room;
   if (!e.exercise.empty()) {
@@ -202,7 +206,7 @@ std::optional<std::string> Classroom::journal_path(const std::string& name) cons
   std::lock_guard lock(mu_);
   const RoomEntry* e = directory_->find(name);
   if (!e || e->per_student) return std::nullopt;
-  return (fs::path(options_.data_dir) / "rooms" / (e->room + ".sqlite")).string();
+  return room_journal(e->room);
 }
 
 LatencyStats Classroom::latency() const {

@@ -53,6 +53,15 @@ std::vector<journal::Record> records_of(const std::string& path) {
   return out;
 }
 
+/// User 0 turns point mode on at the PIP and clicks in empty space: one `point` command.
+void make_point_by_pen(Room& room, ConnectionClock& cc, RoomClient& client, FakeClock& clock) {
+  test::press_widget(room, 0, cc, client, clock, "sys:point");
+  for (int64_t buttons : {1, 0}) {
+    clock.advance(0.1);
+    room.handle(0, cc, pen(clock.t(), Vec3(0.05, 0.05, 0.05), buttons), client, clock.now());
+  }
+}
+
 TEST(ClassroomRoom, JoinGetsWelcomeAndTheGivenObjects) {
   c3d::test::TempDir dir;
   FakeClock clock;
@@ -143,14 +152,7 @@ TEST(ClassroomRoom, RestartContinuesUsersIdsAndTheSignedJournal) {
     room.join("ann", ann);
     room.join("bob", std::make_shared<CapturingClient>());
     ConnectionClock cc;
-    // Point mode on from the PIP is long; a typed construction is not a
-    // student's. So: the desktop keys drive the pen to press in empty space
-    // after switching point mode on through the layer's own widget press.
-    test::press_widget(room, 0, cc, *ann, clock, "sys:point");
-    clock.advance(0.1);
-    room.handle(0, cc, pen(clock.t(), Vec3(0.05, 0.05, 0.05), 1), *ann, clock.now());
-    clock.advance(0.1);
-    room.handle(0, cc, pen(clock.t(), Vec3(0.05, 0.05, 0.05), 0), *ann, clock.now());
+    make_point_by_pen(room, cc, *ann, clock);
     ASSERT_EQ(room.command_count(), 1);
     room.close();
   }
@@ -184,11 +186,7 @@ TEST(ClassroomRoom, AKilledRoomReopensWithWhatWasCommitted) {
     auto ann = std::make_shared<CapturingClient>();
     room.join("ann", ann);
     ConnectionClock cc;
-    test::press_widget(room, 0, cc, *ann, clock, "sys:point");
-    clock.advance(0.1);
-    room.handle(0, cc, pen(clock.t(), Vec3(0.05, 0.05, 0.05), 1), *ann, clock.now());
-    clock.advance(0.1);
-    room.handle(0, cc, pen(clock.t(), Vec3(0.05, 0.05, 0.05), 0), *ann, clock.now());
+    make_point_by_pen(room, cc, *ann, clock);
     room.flush_journal();
     _exit(room.command_count() == 1 ? 0 : 3);  // no destructor, no close: as if killed
   }

@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 import { runTest, waitFor } from './lib/harness.mjs';
 import { checkPrerequisites, REFERENCE_DIR } from './lib/paths.mjs';
-import { startServer } from './lib/server.mjs';
+import { startServerFor } from './lib/server.mjs';
 import { TeacherApi } from './lib/api.mjs';
 import { launchBrowser } from './lib/browser.mjs';
 import { openStudent, waitForObjects } from './lib/student.mjs';
@@ -36,11 +36,7 @@ function compare(t, name, png) {
 
 await runTest('screenshots: the student\'s and the teacher\'s view match their references', async (t) => {
   checkPrerequisites();
-  const server = await startServer();
-  t.cleanup(async () => {
-    const { code } = await server.stop();
-    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
-  });
+  const server = await startServerFor(t);
   const api = new TeacherApi(server);
   const room = await api.createRoom('pictures');
   const browser = await launchBrowser();

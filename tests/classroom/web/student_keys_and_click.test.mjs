@@ -2,7 +2,7 @@
 // new pose), and a mouse click on a drawn point selects it (the `users` selection shows its id).
 import { runTest, waitFor, near } from './lib/harness.mjs';
 import { checkPrerequisites } from './lib/paths.mjs';
-import { startServer } from './lib/server.mjs';
+import { startServerFor } from './lib/server.mjs';
 import { TeacherApi } from './lib/api.mjs';
 import { launchBrowser } from './lib/browser.mjs';
 import { openStudent, waitForObjects, ownUser, selectObject } from './lib/student.mjs';
@@ -13,11 +13,7 @@ const GIVEN = ['X0', 'X1', 'Z0', 'Z1', 'Rx', 'Rz', 'cx', 'cz', 'i', 'P'];
 
 await runTest('student: keys move the pen, a click selects a point', async (t) => {
   checkPrerequisites();
-  const server = await startServer();
-  t.cleanup(async () => {
-    const { code } = await server.stop();
-    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
-  });
+  const server = await startServerFor(t);
   const api = new TeacherApi(server);
   const room = await api.createRoom('keys and click');
   const browser = await launchBrowser();

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runTest, waitFor } from './lib/harness.mjs';
 import { checkPrerequisites } from './lib/paths.mjs';
-import { startServer } from './lib/server.mjs';
+import { startServerFor } from './lib/server.mjs';
 import { launchBrowser } from './lib/browser.mjs';
 import { openStudent, waitForObjects } from './lib/student.mjs';
 import { GIVEN, constructWithPip } from './lib/two_cylinders.mjs';
@@ -14,11 +14,7 @@ import { openTeacher, shownStatuses, seekReplay } from './lib/teacher.mjs';
 
 await runTest('teacher: rooms live, statuses turn correct, watch and replay', async (t) => {
   checkPrerequisites();
-  const server = await startServer();
-  t.cleanup(async () => {
-    const { code } = await server.stop();
-    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
-  });
+  const server = await startServerFor(t);
   const browser = await launchBrowser();
   t.cleanup(() => browser.close());
   const teacher = await browser.newPage(t.log);

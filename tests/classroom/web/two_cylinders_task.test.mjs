@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runTest, waitFor } from './lib/harness.mjs';
 import { checkPrerequisites, GRADE_BINARY, TWO_CYLINDERS } from './lib/paths.mjs';
-import { startServer } from './lib/server.mjs';
+import { startServerFor } from './lib/server.mjs';
 import { TeacherApi } from './lib/api.mjs';
 import { launchBrowser } from './lib/browser.mjs';
 import { openStudent, waitForObjects } from './lib/student.mjs';
@@ -28,11 +28,7 @@ function gradedTasks(result) {
 
 await runTest('student: the two-cylinder task with mouse, keys and PIP, graded from the journal', async (t) => {
   checkPrerequisites({ grader: true });
-  const server = await startServer();
-  t.cleanup(async () => {
-    const { code } = await server.stop();
-    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
-  });
+  const server = await startServerFor(t);
   const api = new TeacherApi(server);
   const room = await api.createRoom('two cylinders');
   const browser = await launchBrowser();

@@ -5,7 +5,7 @@
 // along the ray.
 import { runTest, waitFor, near } from './lib/harness.mjs';
 import { checkPrerequisites } from './lib/paths.mjs';
-import { startServer } from './lib/server.mjs';
+import { startServerFor } from './lib/server.mjs';
 import { TeacherApi } from './lib/api.mjs';
 import { launchBrowser } from './lib/browser.mjs';
 import { waitForObjects } from './lib/student.mjs';
@@ -18,11 +18,7 @@ const ownPose = (device) => () => {
 
 await runTest('headset (emulated Quest 3): head and pen poses reach the server in the world frame', async (t) => {
   checkPrerequisites();
-  const server = await startServer();
-  t.cleanup(async () => {
-    const { code } = await server.stop();
-    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
-  });
+  const server = await startServerFor(t);
   const api = new TeacherApi(server);
   const room = await api.createRoom('headset');
   const browser = await launchBrowser();

@@ -69,6 +69,8 @@ class Classroom {
 
  private:
   std::shared_ptr<Room> open_room(const RoomEntry& entry);
+  /// DIR/rooms/ROOM.sqlite.
+  std::string room_journal(const std::string& room) const;
   void grade_loop();
 
   ServeOptions options_;

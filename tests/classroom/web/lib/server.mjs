@@ -48,3 +48,13 @@ export async function startServer({ dataDir = mkdtempSync(join(tmpdir(), 'c3d-cl
     },
   };
 }
+
+// A server for test `t`, stopped when the test ends, which then checks that it exited 0.
+export async function startServerFor(t, options) {
+  const server = await startServer(options);
+  t.cleanup(async () => {
+    const { code } = await server.stop();
+    t.check(code === 0, 'the server exits 0 after SIGTERM', `exit code ${code}`);
+  });
+  return server;
+}
