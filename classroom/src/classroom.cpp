@@ -209,8 +209,8 @@ std::optional<std::string> Classroom::journal_path(const std::string& name) cons
   return room_journal(e->room);
 }
 
-LatencyStats Classroom::latency() const {
-  LatencyStats all;
+RoomLatency Classroom::latency() const {
+  RoomLatency all;
   std::lock_guard lock(mu_);
   for (const auto& [id, room] : rooms_)
     if (room) all.merge(room->latency());

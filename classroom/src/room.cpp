@@ -50,7 +50,7 @@ struct Room::Impl {
   Construction construction;
   interaction::InteractionLayer layer;
   std::unique_ptr<journal::Recorder> recorder;
-  SceneStream stream;
+  SceneStream stream{DrawingOptions{}, ThrottleOptions{.defer_costly = true}};
   std::map<std::string, RoomUser> users;  // by name
   std::map<const RoomClient*, std::weak_ptr<RoomClient>> clients;
   std::map<int64_t, std::string> sent_users, sent_pips;  // what clients have, as text
@@ -61,9 +61,11 @@ struct Room::Impl {
   bool grade_unsent = false;
   bool flush_scheduled = false, later_scheduled = false;
   std::chrono::steady_clock::time_point views_sent{};
-  // Arrival of the first message whose commands are not sent yet (latency).
-  std::optional<std::chrono::steady_clock::time_point> first_unflushed;
-  LatencyStats latency;
+  // Arrival of the first message whose commands are not sent yet, and of the
+  // oldest change a throttled drawing does not show yet (latency.h).
+  std::optional<std::chrono::steady_clock::time_point> first_unflushed, mesh_wait_since;
+  std::optional<std::chrono::steady_clock::time_point> retry_at;  // a flush is scheduled for a throttled drawing
+  RoomLatency latency;
   double base_t = 0;  // session time at `opened`
   std::chrono::steady_clock::time_point opened;
   double last_t = 0;  // time of the last record journaled
@@ -116,15 +118,21 @@ struct Room::Impl {
     if (!schedule_flush) return;
     const auto wait = views_sent + kViewInterval - clock();
     if (construction_changed || wait <= std::chrono::steady_clock::duration::zero()) {
-      if (flush_scheduled) return;
-      flush_scheduled = true;
-      schedule_flush(std::chrono::steady_clock::duration::zero());
+      flush_soon();
     } else if (!later_scheduled) {
       later_scheduled = true;
       schedule_flush(wait);
     }
   }
 
+  /// A flush at once (once, however often asked before it runs).
+  void flush_soon() {
+    if (flush_scheduled || !schedule_flush) return;
+    flush_scheduled = true;
+    schedule_flush(std::chrono::steady_clock::duration::zero());
+  }
+  /// The users' views, panels and previews that changed.
+  void send_views();
   void start_new();
   void resume();
   void apply_given();
@@ -244,15 +252,38 @@ int64_t Room::Impl::user_of(const std::string& name) const {
 }
 
 std::string Room::Impl::users_message(bool all) {
-  ordered_json list = ordered_json::array();
+  // The message is the list of changed users' texts as they are: the same
+  // bytes as dumping it whole, without parsing them again.
+  std::string list;
   for (const auto& [name, u] : users) {
-    const std::string t = text(user_json(u));
+    std::string t = text(user_json(u));
     auto& sent = sent_users[u.user];
-    if (all || sent != t) list.push_back(ordered_json::parse(t));
-    sent = t;
+    if (!all && sent == t) continue;
+    if (!list.empty()) list += ',';
+    list += t;
+    sent = std::move(t);
   }
   if (list.empty()) return "";
-  return text({{"type", "users"}, {"users", std::move(list)}});
+  return R"({"type":"users","users":[)" + list + "]}";
+}
+
+void Room::Impl::send_views() {
+  if (const std::string u = users_message(false); !u.empty()) send_all(u, false);
+  for (const auto& [name, u] : users) {
+    std::string p = text(pip_json(u.user, layer.widgets(u.user), layer.view(u.user)));
+    auto& last = sent_pips[u.user];
+    if (p != last) {
+      send_all(p, false);
+      last = std::move(p);
+    }
+  }
+  for (auto& [user, data] : previews) {
+    ordered_json msg = data;
+    msg["type"] = "preview";
+    msg["user"] = user;
+    send_all(text(msg), false);
+  }
+  previews.clear();
 }
 
 std::vector<std::string> Room::Impl::state_messages(std::vector<std::string>& binaries) const {
@@ -420,10 +451,11 @@ void Room::handle(int64_t user, ConnectionClock& clock, const ClientMessage& mes
 
 void Room::flush() {
   auto& m = *impl_;
-  std::lock_guard lock(m.mu);
+  std::unique_lock lock(m.mu);
   m.flush_scheduled = false;
   const auto now = m.clock();
-  const SceneDiff diff = m.stream.update(m.construction, now);
+  if (m.retry_at && now >= *m.retry_at) m.retry_at.reset();
+  SceneDiff diff = m.stream.update(m.construction, now);
   bool objects_sent = false;
   for (const auto& d : diff.changed) {
     m.send_all(text(d.meta), false);
@@ -434,30 +466,22 @@ void Room::flush() {
     m.send_all(text({{"type", "removed"}, {"ids", diff.removed}}), false);
     objects_sent = true;
   }
-  if (objects_sent && m.first_unflushed) {
-    const auto us = std::chrono::duration_cast<std::chrono::microseconds>(m.clock() - *m.first_unflushed).count();
-    m.latency.add(static_cast<uint32_t>(std::max<int64_t>(0, us)));
-  }
-  if (!diff.pending) m.first_unflushed.reset();
+  const auto micros = [](std::chrono::steady_clock::time_point since, std::chrono::steady_clock::time_point at) {
+    const auto us = std::chrono::duration_cast<std::chrono::microseconds>(at - since).count();
+    return static_cast<uint32_t>(std::max<int64_t>(0, us));
+  };
+  const auto sent_at = m.clock();
+  if (objects_sent && m.first_unflushed) m.latency.updates.add(micros(*m.first_unflushed, sent_at));
+  // The oldest change a costly drawing made now (or by the jobs) shows.
+  const auto costly_since = m.mesh_wait_since ? m.mesh_wait_since : m.first_unflushed;
+  if (diff.costly_drawn || !diff.jobs.empty()) m.mesh_wait_since.reset();
+  if (diff.costly_drawn && costly_since) m.latency.meshes.add(micros(*costly_since, sent_at));
+  if (diff.pending && !m.mesh_wait_since) m.mesh_wait_since = m.first_unflushed ? *m.first_unflushed : now;
+  if (objects_sent || !diff.pending) m.first_unflushed.reset();
   if (now - m.views_sent >= kViewInterval) {
     m.later_scheduled = false;
     m.views_sent = now;
-    if (const std::string u = m.users_message(false); !u.empty()) m.send_all(u, false);
-    for (const auto& [name, u] : m.users) {
-      const std::string p = text(pip_json(u.user, m.layer.widgets(u.user), m.layer.view(u.user)));
-      auto& last = m.sent_pips[u.user];
-      if (p != last) {
-        m.send_all(p, false);
-        last = p;
-      }
-    }
-    for (auto& [user, data] : m.previews) {
-      ordered_json msg = data;
-      msg["type"] = "preview";
-      msg["user"] = user;
-      m.send_all(text(msg), false);
-    }
-    m.previews.clear();
+    m.send_views();
   } else {
     m.want_flush(false, now);  // the views when they are due
   }
@@ -465,8 +489,47 @@ void Room::flush() {
     m.send_all(text(tasks_message(*m.grade)), false);
     m.grade_unsent = false;
   }
-  // A throttled mesh is drawn by a later flush.
-  if (diff.pending) m.want_flush(true, now);
+  // A throttled drawing is made by the flush at its due time.
+  if (diff.due && (!m.retry_at || *diff.due < *m.retry_at) && m.schedule_flush) {
+    m.retry_at = diff.due;
+    m.schedule_flush(*diff.due - now);
+  }
+  if (diff.jobs.empty()) return;
+  // Costly drawings (a dragged surface's mesh) are made without the room's
+  // lock, so the samples of every user go on meanwhile.
+  lock.unlock();
+  struct Made {
+    std::optional<ObjectDrawing> drawing;
+    std::chrono::steady_clock::duration cost;
+  };
+  std::vector<Made> made;
+  for (const DrawJob& job : diff.jobs) {
+    const auto start = std::chrono::steady_clock::now();
+    Made x;
+    try {
+      x.drawing = job.draw(m.stream.drawing_options());
+    } catch (const std::exception& e) {
+      std::cerr << "c3d-class: room " << config_.room << ": drawing " << job.id << ": " << e.what() << "\n";
+    }
+    x.cost = std::chrono::steady_clock::now() - start;
+    made.push_back(std::move(x));
+  }
+  lock.lock();
+  bool committed = false;
+  for (std::size_t i = 0; i < diff.jobs.size(); ++i) {
+    if (!made[i].drawing) {
+      m.stream.abandon(diff.jobs[i]);
+      continue;
+    }
+    const ObjectDrawing& d = *made[i].drawing;
+    if (!m.stream.commit(diff.jobs[i], d, made[i].cost)) continue;
+    m.send_all(text(d.meta), false);
+    if (d.geometry) m.send_all(*d.geometry, true);
+    committed = true;
+  }
+  if (committed && costly_since) m.latency.meshes.add(micros(*costly_since, m.clock()));
+  // What changed while they were drawn is drawn by the next flush.
+  m.flush_soon();
 }
 
 void Room::flush_journal() {
@@ -514,7 +577,7 @@ void Room::set_grade(grader::SessionResult grade) {
   m.want_flush(false, m.clock());
 }
 
-LatencyStats Room::latency() const {
+RoomLatency Room::latency() const {
   std::lock_guard lock(impl_->mu);
   return impl_->latency;
 }

@@ -60,8 +60,16 @@ bool same_value(const Value& a, const Value& b) {
 SceneStream::SceneStream(DrawingOptions drawing, ThrottleOptions throttle)
     : drawing_(drawing), throttle_(throttle) {}
 
+ObjectDrawing DrawJob::draw(const DrawingOptions& options) const {
+  return draw_object(ObjectView{slot, definition, evaluation}, rev, options);
+}
+
 SceneDiff SceneStream::update(const Construction& construction, std::chrono::steady_clock::time_point now) {
   SceneDiff diff;
+  const auto wait_until = [&](std::chrono::steady_clock::time_point t) {
+    diff.pending = true;
+    if (!diff.due || t < *diff.due) diff.due = t;
+  };
   std::set<std::string> live;
   for (const ObjectView& o : construction.objects()) {
     const std::string& id = o.definition.id;
@@ -69,28 +77,41 @@ SceneDiff SceneStream::update(const Construction& construction, std::chrono::ste
     const Evaluation& ev = o.evaluation;
     auto it = entries_.find(id);
     const bool is_new = it == entries_.end();
+    bool costly = false;
     if (!is_new) {
       const Entry& e = it->second;
       const bool same = e.slot == o.slot && e.attributes == o.definition.attributes && e.defined == ev.defined() &&
                         (ev.defined() ? (e.value && same_value(*e.value, *ev.value)) : e.reason == ev.reason);
       if (same) continue;
-      const auto interval = std::max<std::chrono::steady_clock::duration>(throttle_.min_interval, 10 * e.cost);
-      if (e.cost > throttle_.throttle_above && now - e.drawn_at < interval) {
+      if (e.in_flight) {
         diff.pending = true;
+        continue;
+      }
+      costly = e.cost > throttle_.throttle_above;
+      const auto interval = std::max<std::chrono::steady_clock::duration>(throttle_.min_interval, 10 * e.cost);
+      if (costly && now - e.drawn_at < interval) {
+        wait_until(e.drawn_at + interval);
         continue;
       }
     }
     Entry& e = is_new ? entries_[id] : it->second;
+    if (is_new) e.serial = next_serial_++;
     e.slot = o.slot;
     e.value = ev.value;
     e.attributes = o.definition.attributes;
     e.defined = ev.defined();
     e.reason = ev.reason;
     ++e.rev;
+    e.drawn_at = now;
+    if (costly && throttle_.defer_costly) {
+      e.in_flight = true;
+      diff.jobs.push_back(DrawJob{id, e.serial, e.rev, o.slot, o.definition, ev});
+      continue;
+    }
     const auto start = std::chrono::steady_clock::now();
     e.drawing = draw_object(o, e.rev, drawing_);
     e.cost = std::chrono::steady_clock::now() - start;
-    e.drawn_at = now;
+    if (e.cost > throttle_.throttle_above) diff.costly_drawn = true;
     diff.changed.push_back(e.drawing);
   }
   for (auto it = entries_.begin(); it != entries_.end();) {
@@ -102,6 +123,21 @@ SceneDiff SceneStream::update(const Construction& construction, std::chrono::ste
     it = entries_.erase(it);
   }
   return diff;
+}
+
+bool SceneStream::commit(const DrawJob& job, ObjectDrawing drawing, std::chrono::steady_clock::duration cost) {
+  const auto it = entries_.find(job.id);
+  if (it == entries_.end() || it->second.serial != job.entry || it->second.rev != job.rev) return false;
+  Entry& e = it->second;
+  e.in_flight = false;
+  e.drawing = std::move(drawing);
+  e.cost = cost;
+  return true;
+}
+
+void SceneStream::abandon(const DrawJob& job) {
+  const auto it = entries_.find(job.id);
+  if (it != entries_.end() && it->second.serial == job.entry) it->second.in_flight = false;
 }
 
 std::vector<ObjectDrawing> SceneStream::current() const {

@@ -83,12 +83,16 @@ Response journal_download(ServerState& s, const Request& req, const std::string&
 }
 
 Response stats(ServerState& s, const Request& req) {
-  const LatencyStats l = s.classroom->latency();
+  const RoomLatency l = s.classroom->latency();
+  const auto figures = [](const LatencyStats& x) {
+    return ordered_json{{"count", x.count()}, {"p50", x.quantile(0.5)}, {"p99", x.quantile(0.99)}, {"max", x.max()}};
+  };
   const auto& r = s.refused;
   return json_response(
       req, http::status::ok,
       {{"connections", s.connections.load()},
-       {"latency_us", {{"count", l.count()}, {"p50", l.quantile(0.5)}, {"p99", l.quantile(0.99)}, {"max", l.max()}}},
+       {"latency_us", figures(l.updates)},
+       {"mesh_latency_us", figures(l.meshes)},
        {"refused",
         {{"unauthorized", r.unauthorized.load()}, {"bad_joins", r.bad_joins.load()},
          {"bad_origins", r.bad_origins.load()}, {"rejected_messages", r.rejected_messages.load()},

@@ -169,7 +169,12 @@ class Student : public std::enable_shared_from_this<Student> {
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
+    if (i + 1 >= argc) {
+      std::cerr << "usage: c3d_class_load [--server BIN] [--students N] [--hz H] [--seconds S] [--exercise FILE]"
+                   " [--drag X,Y,Z]\n";
+      return 2;
+    }
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--server") o.server = v;
     else if (a == "--students") o.students = std::stoi(v);
@@ -261,6 +266,7 @@ int main(int argc, char** argv) {
       {"commands", rooms[0]["commands"]},
       {"server_cpu_percent_of_one_core", 100.0 * cpu / wall},
       {"update_latency_us", stats["latency_us"]},
+      {"mesh_latency_us", stats["mesh_latency_us"]},
       {"bytes_per_second_per_client", {{"min", min_rate}, {"mean", sum_rate / o.students}, {"max", max_rate}}},
       {"server_exit", WIFEXITED(status) ? WEXITSTATUS(status) : -1}};
   std::cout << report.dump(2) << "\n";

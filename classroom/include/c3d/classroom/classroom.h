@@ -58,7 +58,7 @@ class Classroom {
   /// The file of a replayable journal by its name (a room id or a --journal file's name).
   std::optional<std::string> journal_path(const std::string& name) const;
   /// Every room's latency measurements, merged (the load benchmark).
-  LatencyStats latency() const;
+  RoomLatency latency() const;
 
   const std::string& key() const { return key_; }
   const std::string& key_path() const { return key_path_; }

@@ -22,4 +22,17 @@ class LatencyStats {
   std::vector<uint32_t> kept_;
 };
 
+/// A room's two latencies. `updates`: from the arrival of a message that
+/// changed the construction to the first update it caused being handed to
+/// the writers (the dragged point, the highlight: what the pen waits for).
+/// `meshes`: from the arrival of the oldest change a throttled drawing (a
+/// dragged surface's mesh) did not show yet to that drawing being handed on.
+struct RoomLatency {
+  LatencyStats updates, meshes;
+  void merge(const RoomLatency& other) {
+    updates.merge(other.updates);
+    meshes.merge(other.meshes);
+  }
+};
+
 }  // namespace c3d::classroom

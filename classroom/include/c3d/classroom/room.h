@@ -129,7 +129,7 @@ class Room {
   const RoomConfig& config() const { return config_; }
   /// Session time now (seconds since the journal's start, continued across restarts).
   double session_time() const;
-  LatencyStats latency() const;
+  RoomLatency latency() const;
 
  private:
   struct Impl;
