@@ -15,6 +15,7 @@
 #include "c3d/core/errors.h"
 #include "canonical.h"
 #include "geometry/occt_convert.h"
+#include "geometry/occt_guard.h"
 #include "geometry/occt_surface.h"
 
 namespace c3d {
@@ -48,6 +49,7 @@ SolidGeometry::SolidGeometry(TopoDS_Shape shape) : shape_(std::move(shape)) {
 }
 
 std::size_t SolidGeometry::nearest_face(const Vec3& q) const {
+  return detail::occt_guarded("the solid's nearest face", [&] {
   std::size_t best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   const TopoDS_Shape v = BRepBuilderAPI_MakeVertex(to_gp_pnt(q)).Shape();
@@ -57,6 +59,7 @@ std::size_t SolidGeometry::nearest_face(const Vec3& q) const {
     if (d.IsDone() && d.Value() < best_d - 1e-12) best_d = d.Value(), best = i;
   }
   return best;
+  });
 }
 
 void SolidGeometry::append_canonical(std::string& out) const {

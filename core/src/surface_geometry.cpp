@@ -15,6 +15,7 @@
 #include "c3d/core/errors.h"
 #include "canonical.h"
 #include "geometry/occt_convert.h"
+#include "geometry/occt_guard.h"
 
 namespace c3d {
 
@@ -115,11 +116,13 @@ double SurfaceGeometry::area() const {
 }
 
 BBox SurfaceGeometry::bbox() const {
-  const ParameterBounds pb = bounds();
-  Bnd_Box box;
-  BndLib_AddSurface::AddOptimal(GeomAdaptor_Surface(to_occt()), pb.u0, pb.u1, pb.v0, pb.v1, 0.0,
-                                box);
-  return to_bbox(box);
+  return detail::occt_guarded("the surface's box", [&] {
+    const ParameterBounds pb = bounds();
+    Bnd_Box box;
+    BndLib_AddSurface::AddOptimal(GeomAdaptor_Surface(to_occt()), pb.u0, pb.u1, pb.v0, pb.v1, 0.0,
+                                  box);
+    return to_bbox(box);
+  });
 }
 
 double SurfaceGeometry::cached_area() const {
@@ -141,10 +144,12 @@ const BBox& SurfaceGeometry::cached_bbox() const {
 }
 
 TopoDS_Shape SurfaceGeometry::to_face() const {
-  const ParameterBounds b = bounds();
-  BRepBuilderAPI_MakeFace mk(to_occt(), b.u0, b.u1, b.v0, b.v1, 1e-7);
-  if (!mk.IsDone()) throw Undefined("OpenCASCADE could not build a face of this surface");
-  return mk.Face();
+  return detail::occt_guarded("the surface's face", [&] {
+    const ParameterBounds b = bounds();
+    BRepBuilderAPI_MakeFace mk(to_occt(), b.u0, b.u1, b.v0, b.v1, 1e-7);
+    if (!mk.IsDone()) throw Undefined("OpenCASCADE could not build a face of this surface");
+    return TopoDS_Shape(mk.Face());
+  });
 }
 
 void SurfaceGeometry::append_canonical(std::string& out) const {

@@ -11,6 +11,7 @@
 #include <TopoDS_Face.hxx>
 
 #include "geometry/occt_convert.h"
+#include "geometry/occt_guard.h"
 #include "ops/value_shape.h"
 
 namespace c3d {
@@ -23,6 +24,7 @@ void TriangleMesh::append(const TriangleMesh& other) {
 }
 
 TriangleMesh triangulate(const TopoDS_Shape& shape, double deflection) {
+  return detail::occt_guarded("the mesher", [&] {
   BRepMesh_IncrementalMesh mesher(shape, deflection, false, 0.5, false);  // serial: deterministic
   TriangleMesh mesh;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
@@ -48,6 +50,7 @@ TriangleMesh triangulate(const TopoDS_Shape& shape, double deflection) {
     }
   }
   return mesh;
+  });
 }
 
 TopoDS_Shape construction_shape(const Construction& c) {

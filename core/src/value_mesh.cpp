@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include <Standard_Failure.hxx>
 #include <TopoDS_Shape.hxx>
 
 #include "c3d/core/errors.h"
@@ -25,15 +24,11 @@ bool has_mesh(const Value& value) {
 
 TriangleMesh mesh_of_value(const Value& value, double relative_deflection, double min_deflection) {
   if (!has_mesh(value)) throw Undefined("it has no bounded surface to mesh");
-  try {
-    if (const auto* s = std::get_if<SurfaceValue>(&value))
-      return triangulate(s->surface->to_face(),
-                         deflection_for(s->surface->cached_bbox(), relative_deflection, min_deflection));
-    const auto& solid = *std::get<SolidValue>(value).solid;
-    return triangulate(solid.shape(), deflection_for(solid.bbox(), relative_deflection, min_deflection));
-  } catch (const Standard_Failure& e) {
-    throw Undefined(std::string("OpenCASCADE's mesher failed on it: ") + e.GetMessageString());
-  }
+  if (const auto* s = std::get_if<SurfaceValue>(&value))
+    return triangulate(s->surface->to_face(),
+                       deflection_for(s->surface->cached_bbox(), relative_deflection, min_deflection));
+  const auto& solid = *std::get<SolidValue>(value).solid;
+  return triangulate(solid.shape(), deflection_for(solid.bbox(), relative_deflection, min_deflection));
 }
 
 }  // namespace c3d

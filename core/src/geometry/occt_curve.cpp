@@ -7,6 +7,7 @@
 
 #include "canonical.h"
 #include "geometry/occt_convert.h"
+#include "geometry/occt_guard.h"
 
 namespace c3d {
 
@@ -21,18 +22,24 @@ OcctCurve::OcctCurve(opencascade::handle<Geom_Curve> curve)
 }
 
 CurveJet OcctCurve::jet(double t) const {
-  gp_Pnt p;
-  gp_Vec d1, d2, d3;
-  curve_->D3(t, p, d1, d2, d3);
-  return {to_vec3(p), to_vec3(d1), to_vec3(d2), to_vec3(d3)};
+  return detail::occt_guarded("the curve's derivatives", [&] {
+    gp_Pnt p;
+    gp_Vec d1, d2, d3;
+    curve_->D3(t, p, d1, d2, d3);
+    return CurveJet{to_vec3(p), to_vec3(d1), to_vec3(d2), to_vec3(d3)};
+  });
 }
 
-Vec3 OcctCurve::point(double t) const { return to_vec3(curve_->Value(t)); }
+Vec3 OcctCurve::point(double t) const {
+  return detail::occt_guarded("the curve's point", [&] { return to_vec3(curve_->Value(t)); });
+}
 
 BBox OcctCurve::bbox() const {
-  Bnd_Box box;
-  BndLib_Add3dCurve::AddOptimal(GeomAdaptor_Curve(curve_), 0.0, box);
-  return to_bbox(box);
+  return detail::occt_guarded("the curve's box", [&] {
+    Bnd_Box box;
+    BndLib_Add3dCurve::AddOptimal(GeomAdaptor_Curve(curve_), 0.0, box);
+    return to_bbox(box);
+  });
 }
 
 std::vector<double> OcctCurve::breakpoints() const {

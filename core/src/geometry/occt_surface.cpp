@@ -6,6 +6,7 @@
 
 #include "canonical.h"
 #include "geometry/occt_convert.h"
+#include "geometry/occt_guard.h"
 
 namespace c3d {
 
@@ -26,14 +27,18 @@ OcctSurface::OcctSurface(opencascade::handle<Geom_Surface> surface)
       }()) {}
 
 SurfaceJet OcctSurface::jet(double u, double v) const {
-  gp_Pnt p;
-  gp_Vec du, dv, duu, dvv, duv, duuu, dvvv, duuv, duvv;
-  surface_->D3(u, v, p, du, dv, duu, dvv, duv, duuu, dvvv, duuv, duvv);
-  return {to_vec3(p),    to_vec3(du),   to_vec3(dv),   to_vec3(duu),  to_vec3(duv),
-          to_vec3(dvv),  to_vec3(duuu), to_vec3(duuv), to_vec3(duvv), to_vec3(dvvv)};
+  return detail::occt_guarded("the surface's derivatives", [&] {
+    gp_Pnt p;
+    gp_Vec du, dv, duu, dvv, duv, duuu, dvvv, duuv, duvv;
+    surface_->D3(u, v, p, du, dv, duu, dvv, duv, duuu, dvvv, duuv, duvv);
+    return SurfaceJet{to_vec3(p),    to_vec3(du),   to_vec3(dv),   to_vec3(duu),  to_vec3(duv),
+                      to_vec3(dvv),  to_vec3(duuu), to_vec3(duuv), to_vec3(duvv), to_vec3(dvvv)};
+  });
 }
 
-Vec3 OcctSurface::point(double u, double v) const { return to_vec3(surface_->Value(u, v)); }
+Vec3 OcctSurface::point(double u, double v) const {
+  return detail::occt_guarded("the surface's point", [&] { return to_vec3(surface_->Value(u, v)); });
+}
 
 void OcctSurface::append_canonical(std::string& out) const {
   out += "occt_surface ";

@@ -13,6 +13,7 @@
 #include "c3d/core/errors.h"
 #include "canonical.h"
 #include "geometry/occt_convert.h"
+#include "geometry/occt_guard.h"
 
 namespace c3d {
 
@@ -22,6 +23,7 @@ constexpr double kTwoPi = 2 * M_PI;
 
 opencascade::handle<Geom_Surface> ApproximatedSurface::to_occt() const {
   std::call_once(once_, [this] {
+    detail::occt_guarded("the sweep surface's approximation", [&] {
     const ParameterBounds b = bounds();
     const int nu = approximation_rows(), nv = approximation_columns();
     TColgp_Array2OfPnt pts(1, nu + 1, 1, nv + 1);
@@ -33,6 +35,7 @@ opencascade::handle<Geom_Surface> ApproximatedSurface::to_occt() const {
     fit.Interpolate(pts);
     if (!fit.IsDone()) throw Undefined("OpenCASCADE could not approximate the sweep surface");
     occt_ = fit.Surface();
+    });
   });
   return occt_;
 }
@@ -50,9 +53,11 @@ BBox ApproximatedSurface::bbox() const {
 }
 
 TopoDS_Shape ApproximatedSurface::to_face() const {
-  BRepBuilderAPI_MakeFace mk(to_occt(), 1e-7);
-  if (!mk.IsDone()) throw Undefined("OpenCASCADE could not build a face of the sweep surface");
-  return mk.Face();
+  return detail::occt_guarded("the sweep surface's face", [&] {
+    BRepBuilderAPI_MakeFace mk(to_occt(), 1e-7);
+    if (!mk.IsDone()) throw Undefined("OpenCASCADE could not build a face of the sweep surface");
+    return TopoDS_Shape(mk.Face());
+  });
 }
 
 // ---- screw motion ----

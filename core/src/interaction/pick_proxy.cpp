@@ -5,8 +5,8 @@
 #include <exception>
 #include <limits>
 
-#include <Standard_Failure.hxx>
 
+#include "c3d/core/errors.h"
 #include "c3d/core/interaction/picking.h"
 
 namespace c3d::interaction::detail {
@@ -347,10 +347,8 @@ std::optional<PickProxy> make_proxy(const Value& v) {
     if (p && (p->box.is_empty() || !p->box.min.allFinite() || !p->box.max.allFinite()))
       return std::nullopt;
     return p;
-  } catch (const std::exception&) {
+  } catch (const Error&) {
     return std::nullopt;  // geometry that cannot be sampled is not pickable
-  } catch (const Standard_Failure&) {
-    return std::nullopt;
   }
 }
 

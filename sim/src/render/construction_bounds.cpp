@@ -3,7 +3,6 @@
 #include <numbers>
 #include <set>
 
-#include <Standard_Failure.hxx>
 
 #include "c3d/core/errors.h"
 #include "c3d/sim/render/construction_scene.h"
@@ -54,13 +53,13 @@ BBox bounds_of(const Construction& construction, const std::set<std::string, std
     if (!o.evaluation.defined() || !o.definition.attributes.visible) continue;
     if (only && !only->count(o.definition.id)) continue;
     if (!is_finite(*o.evaluation.value)) continue;
+    BBox b;
     try {
-      BBox b;
       add_value(b, *o.evaluation.value);
-      if (!b.is_empty() && b.min.allFinite() && b.max.allFinite()) box.add(b);
     } catch (const Error&) {
-    } catch (const Standard_Failure&) {
+      continue;  // an object whose extent cannot be computed does not frame the view
     }
+    if (!b.is_empty() && b.min.allFinite() && b.max.allFinite()) box.add(b);
   }
   return box;
 }

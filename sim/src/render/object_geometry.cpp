@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <Standard_Failure.hxx>
 
 #include "c3d/core/curve_differential_geometry.h"
 #include "c3d/core/errors.h"
@@ -295,9 +294,7 @@ std::optional<ObjectGeometry> build_object_geometry(const Value& value, const st
     auto g = build(value, op, options);
     if (g && g->bodies.empty()) return std::nullopt;
     return g;
-  } catch (const Error&) {  // degenerate geometry: not shown
-    return std::nullopt;
-  } catch (const Standard_Failure&) {  // the mesher failed on it
+  } catch (const Error&) {  // degenerate geometry, or core's mesher failed on it: not shown
     return std::nullopt;
   }
 }
