@@ -63,6 +63,17 @@ const char* const kScene = R"(
 {"op":"point","id":"N20","at":[0,4.4,0]}
 {"op":"point","id":"N21","at":[0.2,4.4,0.05]}
 {"op":"point","id":"N22","at":[0.4,4.4,0]}
+{"op":"point","id":"M00","at":[0,6,0.04]}
+{"op":"point","id":"M01","at":[0,6.2,0]}
+{"op":"point","id":"M02","at":[0,6.4,-0.04]}
+{"op":"point","id":"M10","at":[0.2,6,0]}
+{"op":"point","id":"M11","at":[0.2,6.2,0]}
+{"op":"point","id":"M12","at":[0.2,6.4,0]}
+{"op":"point","id":"M20","at":[0.4,6,-0.04]}
+{"op":"point","id":"M21","at":[0.4,6.2,0]}
+{"op":"point","id":"M22","at":[0.4,6.4,0.04]}
+{"op":"nurbs_surface","id":"saddle","control":[["M00","M01","M02"],["M10","M11","M12"],["M20","M21","M22"]],"degree_u":2,"degree_v":2}
+{"op":"point_on","id":"Pm","object":"saddle","near":[0.22,6.21,0]}
 )";
 
 const std::vector<std::string> kGrid = {"N00", "N01", "N02", "N10", "N11",
@@ -127,6 +138,10 @@ const std::map<std::string, Case>& cases() {
       {"principal_curvatures", {{"sp", "Ps"}}},
       {"surface_frame", {{"sp", "Ps"}}},
       {"meusnier_sphere", {{"sp", "Ps", "lT"}}},
+      {"dupin_indicatrix", {{"sp", "Ps"}}},
+      {"normal_section", {{"sp", "Ps", "lT"}}},
+      {"osculating_paraboloid", {{"sp", "Ps"}}},
+      {"asymptotic_directions", {{"saddle", "Pm"}}},
       // Measure
       {"distance", {{"A", "B"}}},
       {"angle", {{"lAB", "lAC"}}},

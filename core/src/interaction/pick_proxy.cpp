@@ -7,6 +7,7 @@
 
 #include <Standard_Failure.hxx>
 
+#include "c3d/core/dupin_indicatrix_curve.h"
 #include "c3d/core/interaction/picking.h"
 
 namespace c3d::interaction::detail {
@@ -74,6 +75,26 @@ PickProxy polyline_proxy(const CurveGeometry& curve) {
     b.add(x.points[i + 1]);
     return b;
   });
+  return x;
+}
+
+/// Disjoint branches (the Dupin indicatrix at a hyperbolic or parabolic
+/// point) as segments, so that nothing between two branches is pickable.
+PickProxy branches_proxy(const DupinIndicatrixCurve& curve) {
+  constexpr int kPerBranch = 128;
+  PickProxy x;
+  x.shape = PickProxy::Shape::Segments;
+  for (int b = 0; b < curve.branch_count(); ++b) {
+    Vec3 prev = curve.point(b);
+    x.box.add(prev);
+    for (int i = 1; i <= kPerBranch; ++i) {
+      const Vec3 p = curve.point(i == kPerBranch ? std::nextafter(b + 1.0, 0.0) : b + double(i) / kPerBranch);
+      x.points.push_back(prev);
+      x.points.push_back(p);
+      x.box.add(p);
+      prev = p;
+    }
+  }
   return x;
 }
 
@@ -172,6 +193,8 @@ struct ProxyMaker {
   std::optional<PickProxy> operator()(const ScalarValue&) const { return std::nullopt; }
   std::optional<PickProxy> operator()(const CurveValue& v) const {
     if (!v.curve) return std::nullopt;
+    if (const auto* d = dynamic_cast<const DupinIndicatrixCurve*>(v.curve.get()); d && d->branch_count() > 1)
+      return branches_proxy(*d);
     return polyline_proxy(*v.curve);
   }
   std::optional<PickProxy> operator()(const SurfaceValue& v) const {

@@ -12,6 +12,7 @@ void register_all(OperationRegistry& r) {
   register_solid_ops(r);
   register_curve_diffgeo_ops(r);
   register_surface_diffgeo_ops(r);
+  register_surface_curvature_ops(r);
   register_measurement_ops(r);
 }
 

@@ -11,6 +11,7 @@ void register_curve_surface_ops(OperationRegistry& r);
 void register_measurement_ops(OperationRegistry& r);
 void register_curve_diffgeo_ops(OperationRegistry& r);
 void register_surface_diffgeo_ops(OperationRegistry& r);
+void register_surface_curvature_ops(OperationRegistry& r);
 void register_sweep_ops(OperationRegistry& r);
 void register_intersection_ops(OperationRegistry& r);
 void register_solid_ops(OperationRegistry& r);

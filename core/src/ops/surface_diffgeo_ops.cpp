@@ -3,19 +3,12 @@
 #include "c3d/core/build_inputs.h"
 #include "c3d/core/surface_differential_geometry.h"
 #include "ops/field_specs.h"
-#include "ops/geometry_checks.h"
-#include "ops/on_object.h"
 #include "ops/register_ops.h"
+#include "ops/surface_point_inputs.h"
 
 namespace c3d::ops {
 
 namespace {
-
-SurfaceJet jet_at_point(const BuildInputs& in) {
-  const SurfacePoint sp = locate_on_surface(in.ref("surface"), point_of(in.ref("point")),
-                                            in.ref_id("point"), in.ref_id("surface"));
-  return sp.surface->jet(sp.uv.x(), sp.uv.y());
-}
 
 Value build_principal_curvatures(const BuildInputs& in) {
   const PrincipalCurvatures pc = compute_principal_curvatures(jet_at_point(in));
@@ -26,21 +19,6 @@ Value build_principal_curvatures(const BuildInputs& in) {
 Value build_surface_frame(const BuildInputs& in) {
   const SurfaceFrame f = compute_surface_frame(jet_at_point(in));
   return FrameValue{f.origin, f.tangent, f.normal, f.binormal, 0.0, 0.0};
-}
-
-/// Tangent direction given by a line, or by a curve through the point.
-Vec3 direction_at(const BuildInputs& in, const Vec3& p) {
-  const Value& d = in.ref("direction");
-  if (auto* l = std::get_if<LineValue>(&d)) return l->direction;
-  const CurvePtr c = as_curve(d);
-  double distance = 0;
-  const CurveJet j = c->jet_near(p, distance);
-  BBox box = c->cached_bbox();
-  box.add(p);
-  if (!(distance <= on_object_tolerance(box)))
-    throw InputRejected("the curve '" + in.ref_id("direction") + "' does not pass through '" +
-                        in.ref_id("point") + "'");
-  return j.d1;
 }
 
 Value build_meusnier_sphere(const BuildInputs& in) {

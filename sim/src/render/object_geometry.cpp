@@ -7,6 +7,7 @@
 #include <Standard_Failure.hxx>
 
 #include "c3d/core/curve_differential_geometry.h"
+#include "c3d/core/dupin_indicatrix_curve.h"
 #include "c3d/core/errors.h"
 #include "c3d/core/surface_differential_geometry.h"
 #include "c3d/core/triangle_mesh.h"
@@ -143,6 +144,21 @@ ObjectGeometry tube_of_curve(const CurveGeometry& c, const DisplayOptions& o, do
   return g;
 }
 
+/// A curve of disjoint branches (the Dupin indicatrix at a hyperbolic or
+/// parabolic point): one tube per branch, so that no tube joins two branches
+/// (no curvature comb: the branches are conics the student sees whole).
+ObjectGeometry tubes_of_branches(const DupinIndicatrixCurve& c, const DisplayOptions& o) {
+  ObjectGeometry g = tube_of_curve(c, o, 0.0, std::nextafter(1.0, 0.0), false);
+  RenderMesh overlay = *g.overlay_mesh;
+  for (int i = 1; i < c.branch_count(); ++i) {
+    const ObjectGeometry b = tube_of_curve(c, o, i, std::nextafter(i + 1.0, 0.0), false);
+    g.bodies.insert(g.bodies.end(), b.bodies.begin(), b.bodies.end());
+    append(overlay, *b.overlay_mesh);
+  }
+  g.overlay_mesh = share(std::move(overlay));
+  return g;
+}
+
 void add_axes(ObjectGeometry& g, const Vec3& o, const Vec3 axes[3], const Color colors[3],
               const DisplayOptions& opt) {
   const double len = opt.arrow_length * opt.size_scale, r = 0.25 * opt.tube_radius * opt.size_scale + 0.0008 * opt.size_scale;
@@ -227,6 +243,8 @@ std::optional<ObjectGeometry> build(const Value& value, const std::string& op, c
   if (std::holds_alternative<EllipseValue>(value) || std::holds_alternative<CurveValue>(value)) {
     CurvePtr curve = as_curve(value);
     if (!curve) return std::nullopt;
+    if (const auto* d = dynamic_cast<const DupinIndicatrixCurve*>(curve.get()); d && d->branch_count() > 1)
+      return tubes_of_branches(*d, o);
     double t0 = curve->first_parameter(), t1 = curve->last_parameter();
     if (curve->is_unbounded() || !std::isfinite(t0) || !std::isfinite(t1)) {
       const double t = 0.5 * ((std::isfinite(t0) ? t0 : 0.0) + (std::isfinite(t1) ? t1 : 0.0));
