@@ -71,6 +71,19 @@ const char* const kBase[] = {
     R"({"op":"point","id":"N20","at":[0,0.4,0]})",
     R"({"op":"point","id":"N21","at":[0.2,0.4,0.05]})",
     R"({"op":"point","id":"N22","at":[0.4,0.4,0]})",
+    // A saddle (z = 0.04 x y over [-1, 1]^2 in local coordinates): hyperbolic
+    // everywhere, for the asymptotic directions.
+    R"({"op":"point","id":"M00","at":[0,0,0.04]})",
+    R"({"op":"point","id":"M01","at":[0,0.2,0]})",
+    R"({"op":"point","id":"M02","at":[0,0.4,-0.04]})",
+    R"({"op":"point","id":"M10","at":[0.2,0,0]})",
+    R"({"op":"point","id":"M11","at":[0.2,0.2,0]})",
+    R"({"op":"point","id":"M12","at":[0.2,0.4,0]})",
+    R"({"op":"point","id":"M20","at":[0.4,0,-0.04]})",
+    R"({"op":"point","id":"M21","at":[0.4,0.2,0]})",
+    R"({"op":"point","id":"M22","at":[0.4,0.4,0.04]})",
+    R"({"op":"nurbs_surface","id":"saddle","control":[["M00","M01","M02"],["M10","M11","M12"],["M20","M21","M22"]],"degree_u":2,"degree_v":2})",
+    R"({"op":"point_on","id":"Pm","object":"saddle","near":[0.25,0.15,0.0]})",
 };
 
 const char* const kGrid = R"([["N00","N01","N02"],["N10","N11","N12"],["N20","N21","N22"]])";
@@ -129,6 +142,11 @@ const std::map<std::string, std::string>& cases() {
       {"surface_frame", R"({"op":"surface_frame","id":"X","surface":"sp","point":"Ps"})"},
       {"meusnier_sphere",
        R"({"op":"meusnier_sphere","id":"X","surface":"sp","point":"Ps","direction":"gS"})"},
+      {"dupin_indicatrix", R"({"op":"dupin_indicatrix","id":"X","surface":"sp","point":"Ps"})"},
+      {"normal_section",
+       R"({"op":"normal_section","id":"X","surface":"sp","point":"Ps","direction":"gS"})"},
+      {"osculating_paraboloid", R"({"op":"osculating_paraboloid","id":"X","surface":"sp","point":"Ps"})"},
+      {"asymptotic_directions", R"({"op":"asymptotic_directions","id":"X","surface":"saddle","point":"Pm"})"},
       {"distance", R"({"op":"distance","id":"X","of":["A","E"]})"},
       {"angle", R"({"op":"angle","id":"X","of":["lAB","lAC"]})"},
       {"length", R"({"op":"length","id":"X","of":"cv"})"},

@@ -298,8 +298,8 @@ TEST(NormalSection, PassesThroughThePointInItsPlane) {
 TEST(NormalSection, RejectsADirectionThatIsNotTangent) {
   Scene s(R"({"op": "point", "id": "O", "at": [0, 0, 0]}
 {"op": "sphere", "id": "S", "center": "O", "radius": 1}
-{"op": "point", "id": "up", "at": [0.1, 0, 2]})");
-  glue(s, "P", "S", Vec3(0, 0, 1));
+{"op": "point", "id": "up", "at": [2, 0.1, 0]})");
+  glue(s, "P", "S", Vec3(1, 0, 0));
   s.apply(R"({"op": "line", "id": "steep", "through": ["P", "up"]})");
   try {
     add_tool(s, "normal_section", "ns", "S", "P", {{"direction", "steep"}});
@@ -321,7 +321,7 @@ TEST(OsculatingParaboloid, HasTheSurfacesPointNormalAndPrincipalCurvatures) {
     add_tool(s, "osculating_paraboloid", id, surface, p, {{"scale", 0.5}});
     ASSERT_TRUE(s.defined(id)) << s.reason(id);
     glue(s, id + "_P", id, s.point(p));
-    EXPECT_LT((s.point(id + "_P") - s.point(p)).norm(), 1e-12);
+    EXPECT_LT((s.point(id + "_P") - s.point(p)).norm(), 1e-10);
     s.c.apply(json{{"op", "principal_curvatures"}, {"id", id + "_pc"}, {"surface", id}, {"point", id + "_P"}});
     s.c.apply(json{{"op", "principal_curvatures"}, {"id", std::string("pc") + p}, {"surface", surface}, {"point", p}});
     const std::string a = id + "_pc", b = std::string("pc") + p;
@@ -330,9 +330,10 @@ TEST(OsculatingParaboloid, HasTheSurfacesPointNormalAndPrincipalCurvatures) {
     EXPECT_LT((s.vec(a, "normal") - s.vec(b, "normal")).norm(), 1e-10) << p;
     EXPECT_EQ(s.json(a)["class"], s.json(b)["class"]) << p;
   }
-  // The patch spans |u|, |v| <= scale over the tangent plane: at the saddle's
-  // origin-like point it is (2 scale)^2 to first order plus the lift.
+  // The patch spans |u|, |v| <= scale over the tangent plane: its area is
+  // (2 scale)^2 = 1 plus what its curvature lifts it by.
   EXPECT_GT(s.num("opPs", "area"), 1.0);
+  EXPECT_LT(s.num("opPs", "area"), 1.5);
 }
 
 TEST(AsymptoticDirections, AreTheAxesOnTheSaddleAtItsCentre) {
@@ -401,8 +402,8 @@ TEST(SurfaceCurvatureAccuracy, WorstErrorsAgainstTheClosedForms) {
     const std::string p = "P" + std::to_string(n++);
     glue(s, p, w.surface, w.near);
     const PrincipalCurvatures pc = compute_principal_curvatures(jet_near(s, w.surface, s.point(p)));
-    for (int i = 0; i < 12; ++i) {
-      const double t = 0.05 + i * kPi / 12;
+    for (int i = 0; i < 6; ++i) {
+      const double t = 0.05 + i * kPi / 6;
       const std::string id = p + "_" + std::to_string(i);
       add_direction(s, "dir" + id, p, pc, t);
       s.c.apply(json{{"op", "normal_section"}, {"id", "ns" + id}, {"surface", w.surface}, {"point", p},

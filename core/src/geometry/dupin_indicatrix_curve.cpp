@@ -49,7 +49,7 @@ DupinIndicatrixCurve::DupinIndicatrixCurve(const DupinIndicatrix& d)
 
 CurveJet DupinIndicatrixCurve::branch_jet(const Branch& b, double s) const {
   // Coefficients of ex and ey in the position and its s-derivatives.
-  double a[4], e[4];
+  double a[4] = {}, e[4] = {};
   switch (b.shape) {
     case Shape::Ellipse: {
       const double cs = std::cos(s), sn = std::sin(s);
