@@ -7,6 +7,7 @@
 #include "c3d/core/build_inputs.h"
 #include "c3d/core/errors.h"
 #include "command_parser.h"
+#include "user_tool_capture.h"
 
 namespace c3d {
 
@@ -65,8 +66,12 @@ CommandOutcome Construction::apply(const nlohmann::json& command) {
     reject_unknown_keys(command, {"op", "user"}, op.c_str());
     return op == "undo" ? undo() : redo();
   }
+  if (op == "define_tool") return define_tool(command);
   const OperationSpec* spec = registry_.find(op);
-  if (!spec) throw CommandError("unknown op '" + op + "'");
+  if (!spec) {
+    if (const UserTool* tool = find_tool(op)) return apply_tool(command, *tool);
+    throw CommandError("unknown op '" + op + "'");
+  }
   return create(command, *spec);
 }
 
@@ -179,13 +184,23 @@ int Construction::slot_of(const nlohmann::json& command, const char* op) const {
 }
 
 CommandOutcome Construction::create(const nlohmann::json& command, const OperationSpec& op) {
+  HistoryEntry entry{{}, auto_id_, auto_id_};
+  int64_t auto_id = auto_id_;
+  const std::string id = create_into(command, op, entry, auto_id);
+  entry.auto_id_after = auto_id;
+  auto_id_ = auto_id;
+  commit(std::move(entry));
+  return {id, {id}};
+}
+
+std::string Construction::create_into(const nlohmann::json& command, const OperationSpec& op,
+                                      HistoryEntry& entry, int64_t& auto_id) {
   ReferenceLookup lookup = [this](const std::string& id) -> std::optional<ReferenceTarget> {
     auto it = live_ids_.find(id);
     if (it == live_ids_.end()) return std::nullopt;
     return ReferenceTarget{it->second, slots_[it->second].evaluation->kind};
   };
   auto def = std::make_shared<Definition>(parse_definition(op, command, lookup));
-  int64_t auto_id = auto_id_;
   if (auto it = command.find("id"); it != command.end()) {
     if (!it->is_string()) throw CommandError("field 'id': expected a string");
     def->id = it->get<std::string>();
@@ -209,10 +224,17 @@ CommandOutcome Construction::create(const nlohmann::json& command, const Operati
   slot_ids_.push_back(def->id);
   const Slot after{def, eval};
   set_slot(slot, after);
-  HistoryEntry entry{{{slot, Slot{}, after}}, auto_id_, auto_id};
-  auto_id_ = auto_id;
-  commit(std::move(entry));
-  return {def->id, {def->id}};
+  entry.changes.push_back({slot, Slot{}, after});
+  return def->id;
+}
+
+void Construction::discard_created(const HistoryEntry& entry) {
+  for (auto it = entry.changes.rbegin(); it != entry.changes.rend(); ++it) {
+    set_slot(it->slot, Slot{});
+    slots_.pop_back();
+    dependents_.pop_back();
+    slot_ids_.pop_back();
+  }
 }
 
 void Construction::redefine(int root, std::shared_ptr<const Definition> def, HistoryEntry& entry) {
@@ -388,6 +410,8 @@ Evaluation Construction::preview(const nlohmann::json& command) const {
   if (!command.is_object() || !command.contains("op") || !command["op"].is_string())
     throw CommandError("a preview needs a creating command with \"op\"");
   const OperationSpec* spec = registry_.find(command["op"].get<std::string>());
+  if (!spec && find_tool(command["op"].get<std::string>()))
+    throw CommandError("the tool '" + command["op"].get<std::string>() + "' has no preview: press it to apply it");
   if (!spec) throw CommandError("unknown op '" + command["op"].get<std::string>() + "'");
   ReferenceLookup lookup = [this](const std::string& id) -> std::optional<ReferenceTarget> {
     auto it = live_ids_.find(id);

@@ -21,7 +21,8 @@ namespace c3d {
 //                     "fingerprint", "probe"?: [x, y, z]}],
 //    "slots": [[d, e] | null per slot],
 //    "history": [{"changes": [[slot, before d, before e, after d, after e]...],
-//                 "auto_id_before": n, "auto_id_after": n, "drag": token, "root": slot}]}
+//                 "auto_id_before": n, "auto_id_after": n, "drag": token, "root": slot}],
+//    "tools": [define_tool command in its steps form...] (only when there are user tools)}
 // Indices refer to "definitions" and "evaluations"; -1 is none. Evaluations
 // are listed in the order the history created them, so the inputs and the
 // previous evaluation of a rebuilt one always come before it.
@@ -307,6 +308,7 @@ struct ConstructionSnapshot::Impl {
     int root;
   };
   std::vector<Entry> history;
+  std::vector<std::shared_ptr<const UserTool>> tools;
   std::size_t cursor = 0;
   int64_t auto_id = 0;
   std::string hash;
@@ -440,6 +442,12 @@ std::string ConstructionSnapshot::capture(const Construction& c) {
            {"evaluations", std::move(evaluations)},
            {"slots", std::move(slots)},
            {"history", std::move(history)}};
+  // Written only when there are tools, so snapshots without keep their bytes.
+  if (!c.tools_.empty()) {
+    json tools = json::array();
+    for (const auto& t : c.tools_) tools.push_back(t->to_command());
+    out["tools"] = std::move(tools);
+  }
   const std::string body = out.dump();
   return std::string(kFormat) + " " + std::to_string(kSnapshotVersion) + " " + sha256_hex(body) +
          "\n" + body;
@@ -487,6 +495,20 @@ ConstructionSnapshot ConstructionSnapshot::restore(Construction& c, std::string_
     for (const auto& id : array_of(member(j, "slot_ids"))) m.slot_ids.push_back(text(id));
     const std::size_t n = m.slot_ids.size();
     m.auto_id = integer(member(j, "auto_id"));
+    if (auto it = j.find("tools"); it != j.end()) {
+      const ToolLookup known = [&](const std::string& n) -> const UserTool* {
+        for (const auto& t : m.tools)
+          if (t->name == n) return t.get();
+        return nullptr;
+      };
+      for (const auto& t : array_of(*it)) {
+        try {
+          m.tools.push_back(std::make_shared<UserTool>(parse_user_tool(t, c.registry(), known)));
+        } catch (const CommandError& e) {
+          fail(std::string("a user tool does not read back: ") + e.what());
+        }
+      }
+    }
 
     for (const auto& d : array_of(member(j, "definitions"))) {
       auto def = std::make_shared<Definition>();
@@ -639,6 +661,7 @@ void ConstructionSnapshot::reset(Construction& c) {
   c.history_.clear();
   c.cursor_ = 0;
   c.auto_id_ = 0;
+  c.tools_.clear();
   c.visit_mark_.clear();
   c.visit_epoch_ = 0;
 }
@@ -674,6 +697,7 @@ void ConstructionSnapshot::install(Construction& c, Impl& m) {
   }
   c.cursor_ = m.cursor;
   c.auto_id_ = m.auto_id;
+  c.tools_ = m.tools;
 }
 
 void ConstructionSnapshot::materialize(Construction& c, Impl& m, std::size_t eval) {

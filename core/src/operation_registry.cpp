@@ -16,6 +16,7 @@ std::string_view menu_name(Menu m) {
     case Menu::Diffgeo: return "Diffgeo";
     case Menu::Measure: return "Measure";
     case Menu::Edit: return "Edit";
+    case Menu::Tools: return "Tools";
   }
   return "?";
 }

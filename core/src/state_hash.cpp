@@ -118,6 +118,9 @@ std::string canonical_serialization(const Construction& c) {
     else canonical::append(out, "undefined:" + o.evaluation.reason);
     out += "\n";
   }
+  // User tools change what later commands do; a construction without any
+  // serializes as it always did.
+  for (const UserTool* t : c.tools()) out += "tool " + t->to_command().dump() + "\n";
   return out;
 }
 

@@ -119,9 +119,9 @@ double Exercise::max_score() const {
 Exercise parse_exercise(const nlohmann::json& doc) {
   if (!doc.is_object()) throw ExerciseError("an exercise is a JSON object");
   static const std::set<std::string> known{"exercise", "title", "given", "tasks", "tolerance",
-                                           "vary", "trials", "seed", "description"};
+                                           "vary", "trials", "seed", "description", "forbid"};
   for (const auto& [key, value] : doc.items())
-    if (!known.count(key)) fail(key, "unknown key (exercise, title, given, tasks, tolerance, vary, trials, seed)");
+    if (!known.count(key)) fail(key, "unknown key (exercise, title, given, tasks, tolerance, vary, trials, seed, forbid)");
   Exercise ex;
   ex.id = text_at(doc, "exercise", true);
   ex.title = text_at(doc, "title", false);
@@ -178,6 +178,16 @@ Exercise parse_exercise(const nlohmann::json& doc) {
   ex.given_ids = scene.given_ids();
   for (Task& t : ex.tasks)
     if (t.has_expect()) t.kind = scene.construction().find(t.reference_id)->evaluation.kind;
+  if (auto it = doc.find("forbid"); it != doc.end()) {
+    if (!it->is_array()) fail("forbid", "expected a list of operation or tool names");
+    for (const auto& name : *it) {
+      if (!name.is_string()) fail("forbid", "expected a list of operation or tool names");
+      const std::string n = name.get<std::string>();
+      if (!OperationRegistry::builtin().find(n) && !scene.construction().find_tool(n))
+        fail("forbid", "'" + n + "' is neither an operation nor a tool the given commands define");
+      ex.forbidden_ops.push_back(n);
+    }
+  }
   for (const auto& v : ex.vary) {
     const auto& movable = scene.movable_ids();
     if (std::find(movable.begin(), movable.end(), v.id) == movable.end())

@@ -98,6 +98,7 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
     p << student_integrity_html(results, i, options.copies);
     if (!r.graded) p << "<p class=\"wrong\">This session could not be graded: " << html_escape(r.error) << "</p>\n";
     for (const auto& w : r.warnings) p << "<p>Warning: " << html_escape(w) << "</p>\n";
+    for (const auto& f : r.forbidden) p << "<p>Forbidden: " << html_escape(f) << "</p>\n";
     p << "<table id=\"tasks\"><tr><th>task</th><th>status</th><th>object</th><th>error</th><th>trials</th>"
          "<th>drag states</th><th>note</th></tr>\n";
     for (const auto& t : r.tasks) {

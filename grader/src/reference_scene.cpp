@@ -42,8 +42,9 @@ ReferenceScene::ReferenceScene(const Exercise& exercise)
     const auto& command = exercise.given[i];
     try {
       auto outcome = c.apply(command);
+      if (command.value("op", "") == "define_tool") continue;  // a tool the exercise ships
       if (outcome.id.empty() || !c.find(outcome.id))
-        throw ExerciseError("given[" + std::to_string(i) + "]: a given command must create an object");
+        throw ExerciseError("given[" + std::to_string(i) + "]: a given command must create an object or define a tool");
       given_ids_.push_back(outcome.id);
       // Free and glued points: the operations the registry gives a mover.
       if (c.find(outcome.id)->definition.op->move) movable_.push_back(outcome.id);

@@ -79,6 +79,7 @@ nlohmann::ordered_json session_to_json(const SessionResult& s) {
   j["work"] = s.work;
   j["digest"] = s.session_digest;
   j["warnings"] = s.warnings;
+  if (!s.forbidden.empty()) j["forbidden"] = s.forbidden;
   j["verification"] = verification_to_json(s.verification);
   nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
   for (const auto& t : s.tasks) tasks.push_back(task_to_json(t));
@@ -164,6 +165,7 @@ std::string results_to_text(const Exercise& ex, const std::vector<SessionResult>
       continue;
     }
     for (const auto& w : r.warnings) o << "  warning: " << w << "\n";
+    for (const auto& f : r.forbidden) o << "  forbidden: " << f << "\n";
     for (const auto& t : r.tasks) {
       char status[16];
       std::snprintf(status, sizeof status, "%-8s", std::string(status_name(t.status)).c_str());

@@ -241,23 +241,31 @@ class SessionGrader {
     const std::size_t index = r_.commands - 1;
     const std::string op = command.value("op", "");
     const bool creates = !outcome.id.empty() && !is_editing_op(op);
-    if (creates && created_ < ex_.given.size()) {
+    if (creates && created_ < ex_.given_ids.size()) {
       to_session_[ex_.given_ids[created_]] = outcome.id;
       from_session_[outcome.id] = ex_.given_ids[created_];
     }
     created_ += creates;
     const bool same_given = index >= ex_.given.size() ||
                             without_attributes(command) == without_attributes(ex_.given[index]) ||
-                            (outcome.id != ex_.given_ids[index] && op == ex_.given[index].value("op", ""));
+                            (creates && created_ <= ex_.given_ids.size() && outcome.id != ex_.given_ids[created_ - 1] &&
+                             op == ex_.given[index].value("op", ""));
     if (!same_given && !given_mismatch_) {
       given_mismatch_ = true;
       r_.warnings.push_back("command " + std::to_string(index + 1) +
                             " differs from the exercise's given command: the session may not have been made for this exercise");
     }
     if (!outcome.id.empty() && !is_editing_op(op)) {
-      made_by_[outcome.id] = rec.command;
-      made_t_[outcome.id] = defined_t_[outcome.id] = rec.t;
+      // A user tool's command makes every object of its application.
+      for (const auto& id : outcome.ids) {
+        made_by_[id] = rec.command;
+        made_t_[id] = defined_t_[id] = rec.t;
+      }
     }
+    if (index >= ex_.given.size() &&
+        std::find(ex_.forbidden_ops.begin(), ex_.forbidden_ops.end(), op) != ex_.forbidden_ops.end())
+      r_.forbidden.push_back("command " + std::to_string(index + 1) + " uses '" + op +
+                             "', which this exercise forbids");
     if (op == "set" && !outcome.id.empty()) defined_t_[outcome.id] = rec.t;
     if (op == "move" && command.contains("id") && command["id"].is_string()) {
       auto it = from_session_.find(command["id"].get<std::string>());

@@ -184,7 +184,8 @@ TEST(EveryOperationCoverage, OneMenuOfEachBuildsAnObject) {
   std::set<Menu> menus;
   for (const auto& [name, c] : cases()) menus.insert(OperationRegistry::builtin().find(name)->menu);
   const PipLayout layout;
-  for (Menu m : layout.bar()) EXPECT_TRUE(menus.count(m)) << menu_name(m);
+  for (Menu m : layout.bar())
+    if (m != Menu::Tools) EXPECT_TRUE(menus.count(m)) << menu_name(m);  // Tools: the user's own
 }
 
 TEST(EveryOperationCoverage, PointsByPointModeOnCurvesAndSurfaces) {

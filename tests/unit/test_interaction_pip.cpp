@@ -36,7 +36,7 @@ TEST(InteractionPip, MenuBarScrollsCyclically) {
   InteractionLayer layer(c);
   const PipLayout& layout = layer.layout();
   EXPECT_EQ(names(layout.bar()), (std::vector<std::string>{"2D", "3D", "Construct", "Intersect",
-                                                           "Transform", "Diffgeo", "Measure"}));
+                                                           "Transform", "Diffgeo", "Measure", "Tools"}));
   Rig rig(layer);
   rig.start();
   EXPECT_EQ(names(layer.view(0).visible_menus),
@@ -48,12 +48,12 @@ TEST(InteractionPip, MenuBarScrollsCyclically) {
   ASSERT_EQ(menu.size(), 1u);
   EXPECT_EQ(menu[0].data["visible"], J::array({"3D", "Construct", "Intersect", "Transform"}));
   rig.press("menu_left");
-  rig.press("menu_left");  // items shift right: Measure comes in from the left
+  rig.press("menu_left");  // items shift right: Tools comes in from the left
   EXPECT_EQ(names(layer.view(0).visible_menus),
-            (std::vector<std::string>{"Measure", "2D", "3D", "Construct"}));
+            (std::vector<std::string>{"Tools", "2D", "3D", "Construct"}));
   for (std::size_t i = 0; i < layout.bar().size(); ++i) rig.press("menu_right");
   EXPECT_EQ(names(layer.view(0).visible_menus),
-            (std::vector<std::string>{"Measure", "2D", "3D", "Construct"}));  // a full cycle
+            (std::vector<std::string>{"Tools", "2D", "3D", "Construct"}));  // a full cycle
   EXPECT_TRUE(rig.log.commands.empty());
 }
 

@@ -39,7 +39,9 @@ void LayerOutput::append(LayerOutput&& o) {
 }
 
 InteractionLayer::Impl::Impl(Construction& construction, InteractionOptions o)
-    : c(construction), opt(o), layout(construction.registry()), index(o.pick_radius) {}
+    : c(construction), opt(o), layout(construction.registry()), index(o.pick_radius) {
+  sync_tools();
+}
 
 detail::UserState& InteractionLayer::Impl::user(int64_t id) {
   auto it = users.find(id);
@@ -88,6 +90,7 @@ std::optional<CommandOutcome> InteractionLayer::Impl::apply(LayerOutput& out, do
   if (opt.record_hashes && (opt.hash_drag_moves || !drag_move)) r.hash = state_hash(c);
   out.commands.push_back(std::move(r));
   out.outcomes.push_back(outcome);
+  sync_tools();
   prune(out, t);
   return outcome;
 }

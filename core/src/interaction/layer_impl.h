@@ -56,6 +56,7 @@ struct UserState {
   std::string status;
   bool status_error = false;
   std::optional<DesktopRig> rig;
+  std::vector<std::string> tool_inputs;  // taken by the Tools menu's "tool inputs"
 };
 
 /// A number for the status line: shortest round-trip form, at most 6 significant digits.
@@ -77,6 +78,7 @@ struct InteractionLayer::Impl {
   std::map<int64_t, UserState> users;  // ordered: deterministic iteration
   double last_t = -std::numeric_limits<double>::infinity();
   int64_t issued = 0;
+  std::size_t tools_shown = 0;  // user tools the layout's Tools menu lists
 
   Impl(Construction& construction, InteractionOptions o);
 
@@ -118,6 +120,9 @@ struct InteractionLayer::Impl {
   /// The tip in panel coordinates if it is in the slab over u's panel.
   std::optional<Vec3> at_panel(const UserState& u, const Vec3& tip) const;
   const std::vector<Widget>& widgets_of(UserState& u) const;
+  /// The Tools menu follows the construction's tools (a command may define one).
+  void sync_tools();
+  void press_tool_define(LayerOutput& out, double t, UserState& u, ToolDefineButton b);
   const Widget* widget_at(UserState& u, const Vec3& panel) const;
   void pip_hover(LayerOutput& out, double t, UserState& u, const Vec3& panel);
   void leave_pip(LayerOutput& out, double t, UserState& u);

@@ -46,8 +46,53 @@ MappingInput InteractionLayer::Impl::mapping_input(
   return in;
 }
 
+void InteractionLayer::Impl::sync_tools() {
+  const std::vector<const UserTool*> tools = c.tools();
+  if (tools.size() == tools_shown) return;
+  layout.set_tools(tools);
+  tools_shown = tools.size();
+  for (auto& [id, u] : users) u.widgets_valid = false;
+}
+
+void InteractionLayer::Impl::press_tool_define(LayerOutput& out, double t, UserState& u, ToolDefineButton b) {
+  if (b == ToolDefineButton::Inputs) {
+    if (u.selection.empty()) {
+      set_status(out, t, u, "tool inputs: select the inputs of the new tool first", true);
+      return;
+    }
+    u.tool_inputs = u.selection;
+    std::string list;
+    for (const auto& id : u.tool_inputs) list += (list.empty() ? "" : ", ") + id;
+    clear_selection(out, t, u);
+    set_status(out, t, u, "Inputs of the new tool: " + list + ". Select its outputs and press save tool.", false);
+    return;
+  }
+  if (u.tool_inputs.empty()) {
+    set_status(out, t, u, "save tool: choose the tool's inputs first (select them, press tool inputs)", true);
+    return;
+  }
+  if (u.selection.empty()) {
+    set_status(out, t, u, "save tool: select the tool's outputs first", true);
+    return;
+  }
+  // The first free name tool1, tool2, ...
+  std::string name;
+  for (int k = static_cast<int>(c.tools().size()) + 1;; ++k) {
+    name = "tool" + std::to_string(k);
+    if (!c.find_tool(name) && !c.registry().find(name)) break;
+  }
+  ordered_json cmd = {{"op", "define_tool"}, {"name", name}, {"inputs", u.tool_inputs},
+                      {"outputs", u.selection}, {"user", u.user}};
+  if (apply(out, t, u, std::move(cmd))) {
+    u.tool_inputs.clear();
+    clear_selection(out, t, u);
+    set_status(out, t, u, "Saved the tool '" + name + "' in the Tools menu: " + inputs_text(*c.find_tool(name)), false);
+  }
+}
+
 void InteractionLayer::Impl::pip_hover(LayerOutput& out, double t, UserState& u,
                                        const Vec3& panel) {
+  sync_tools();
   const Widget* w = widget_at(u, panel);
   const std::string name = w ? w->name : std::string();
   if (name != u.hovered) {
@@ -132,6 +177,7 @@ void InteractionLayer::Impl::emit_menu(LayerOutput& out, double t, UserState& u)
 void InteractionLayer::Impl::pip_press(LayerOutput& out, double t, UserState& u,
                                        const Vec3& panel) {
   u.press = UserState::Press::Pip;
+  sync_tools();
   const Widget* found = widget_at(u, panel);
   if (!found) return;
   const Widget w = *found;  // the widget list may be rebuilt below
@@ -150,6 +196,9 @@ void InteractionLayer::Impl::pip_press(LayerOutput& out, double t, UserState& u,
       break;
     case WidgetType::SystemButton:
       press_system(out, t, u, *w.system);
+      break;
+    case WidgetType::ToolDefine:
+      press_tool_define(out, t, u, *w.tool_define);
       break;
     case WidgetType::Slider:
       u.press = UserState::Press::Slider;

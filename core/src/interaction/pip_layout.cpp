@@ -15,7 +15,7 @@ constexpr Menu kSeedBar[] = {Menu::TwoD,      Menu::ThreeD,    Menu::Construct,
 constexpr Menu kAllMenus[] = {Menu::Points,    Menu::TwoD,      Menu::ThreeD,
                               Menu::Construct, Menu::Intersect, Menu::Transform,
                               Menu::Diffgeo,   Menu::Measure,   Menu::Edit};
-constexpr int kMenuCount = 9;
+constexpr int kMenuCount = 10;  // with Tools
 
 struct SystemInfo {
   SystemButton button;
@@ -98,6 +98,14 @@ PipLayout::PipLayout(const OperationRegistry& registry) : registry_(registry), b
     if (m != Menu::Points && m != Menu::Edit &&
         std::find(bar_.begin(), bar_.end(), m) == bar_.end() && !buttons(m).empty())
       bar_.push_back(m);
+  bar_.push_back(Menu::Tools);  // always: its define buttons make the first tool
+}
+
+void PipLayout::set_tools(const std::vector<const UserTool*>& tools) {
+  auto& list = buttons_[static_cast<int>(Menu::Tools)];
+  list.clear();
+  for (const UserTool* t : tools)
+    list.push_back({t->op.get(), std::nullopt, "op:" + t->name, std::nullopt, label_of(t->name, std::nullopt)});
 }
 
 const std::vector<OpButton>& PipLayout::buttons(Menu m) const {
@@ -160,7 +168,12 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
   if (!open) return out;
   // The open menu's buttons, 4 per row from the top; sliders in the bottom rows.
   const Rect work = G::kWork;
-  const std::vector<OpButton>& list = buttons(*open);
+  std::vector<OpButton> list = buttons(*open);
+  // The Tools menu starts with its define buttons (op == null here).
+  const std::size_t defines = *open == Menu::Tools ? 2 : 0;
+  if (defines)
+    list.insert(list.begin(), {OpButton{nullptr, std::nullopt, "tool:inputs", std::nullopt, "tool inputs"},
+                               OpButton{nullptr, std::nullopt, "tool:save", std::nullopt, "save tool"}});
   const bool sliders = shows_sliders(*open);
   const double row_h = (work.y1 - work.y0) / G::kWorkRows;
   const int slider_rows = sliders ? static_cast<int>(slider_specs().size()) : 0;
@@ -172,9 +185,10 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
   const double bw = (work.x1 - work.x0) / G::kWorkColumns;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const int r = static_cast<int>(i) / G::kWorkColumns, c = static_cast<int>(i) % G::kWorkColumns;
-    Widget w{WidgetType::OpButton, list[i].name,
+    Widget w{i < defines ? WidgetType::ToolDefine : WidgetType::OpButton, list[i].name,
              {work.x0 + c * bw, button_top - (r + 1) * bh, work.x0 + (c + 1) * bw,
               button_top - r * bh}};
+    if (i < defines) w.tool_define = i == 0 ? ToolDefineButton::Inputs : ToolDefineButton::Save;
     w.op = list[i].op;
     w.choice = list[i].choice;
     w.alternative = list[i].alternative;
@@ -206,6 +220,13 @@ std::string help_note(const Widget& w) {
              describe_inputs(*w.op, w.choice, w.alternative) + ".";
     case WidgetType::SystemButton:
       return w.label + ": " + kSystem[static_cast<int>(*w.system)].help;
+    case WidgetType::ToolDefine:
+      return *w.tool_define == ToolDefineButton::Inputs
+                 ? "tool inputs: the selected objects become the inputs of a new tool; then select its "
+                   "outputs and press save tool."
+                 : "save tool: saves the selected objects, with everything they are made from down to the "
+                   "tool's inputs, as a new tool in this menu; it is applied like an operation, to inputs "
+                   "selected in the same order.";
     case WidgetType::Slider: {
       const SliderSpec& s = *w.slider;
       return s.field + " (" + s.unit + ", " + number_text(s.value(s.min_step)) + " to " +

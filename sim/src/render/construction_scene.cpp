@@ -278,7 +278,8 @@ Scene ConstructionSceneBuilder::build(const Construction& construction, const Di
     if (o.pips && u.pip) {
       if (!c.font) c.font = std::make_unique<detail::FontRasterizer>(RendererOptions{}.font_path);
       if (!c.layout) c.layout.emplace(construction.registry());
-      const std::string pk = detail::panel_key(u);
+      c.layout->set_tools(construction.tools());  // the Tools menu lists the construction's tools
+      const std::string pk = detail::panel_key(u) + "|tools " + std::to_string(construction.tools().size());
       auto& slot = c.panels[u.user];
       if (slot.first != pk || !slot.second) {
         slot.first = pk;

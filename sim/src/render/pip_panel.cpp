@@ -145,6 +145,7 @@ Image render_pip_panel(const interaction::UserView& view, const interaction::Pip
         break;
       case WidgetType::MenuLeft:
       case WidgetType::MenuRight: fill = {0.35f, 0.35f, 0.40f, 1}; break;
+      case WidgetType::ToolDefine:
       case WidgetType::SystemButton:
         fill = {0.33f, 0.27f, 0.22f, 1};
         if (wd.system == interaction::SystemButton::Point && view.point_mode) {

@@ -113,6 +113,7 @@ void Student::show_button(int64_t user, const std::string& widget) {
     for (const auto& b : layout.buttons(m))
       if (b.name == widget) menu = m;
   if (!menu && widget.starts_with("slider:")) menu = Menu::Transform;
+  if (!menu && widget.starts_with("tool:")) menu = Menu::Tools;
   if (!menu) throw ScriptError(0, "internal: no menu holds '" + widget + "'");
   const std::string tab = "tab:" + std::string(menu_name(*menu));
   const auto& bar = layout.bar();
@@ -228,6 +229,8 @@ void Student::perform(const ScriptCommand& sc, int64_t user) {
   if (op == "undo" || op == "redo") return history(sc, user, op == "undo");
   if (op == "move") return drag({sc}, user);
   if (op == "point" || op == "point_on") return create_point(sc, user);
+  if (op == "define_tool") return define_tool(sc, user);
+  if (const UserTool* tool = reference_.find_tool(op)) return apply_tool(sc, user, *tool);
   create(sc, user);
 }
 

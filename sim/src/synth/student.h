@@ -55,6 +55,12 @@ class Student {
   void set_active_layer(int64_t user, int64_t layer);
 
   void create(const ScriptCommand& sc, int64_t user);
+  /// define_tool by inputs and outputs: select the inputs, Tools > tool
+  /// inputs, select the outputs, Tools > save tool (student_tools.cpp).
+  void define_tool(const ScriptCommand& sc, int64_t user);
+  /// An application of the script's tool: its inputs selected in order, the
+  /// tool's button pressed (student_tools.cpp).
+  void apply_tool(const ScriptCommand& sc, int64_t user, const UserTool& script_tool);
   /// The command without the optional fields pen and PIP cannot set whose
   /// value is what leaving them out gives (the same object, to the bit).
   nlohmann::ordered_json without_fields_the_pip_implies(const OperationSpec& op,
@@ -80,6 +86,7 @@ class Student {
   SynthOptions opt_;
   Construction reference_;
   std::map<std::string, std::string> ids_;  // script id -> session id
+  std::map<std::string, std::string> tool_names_;  // script tool -> session tool (the PIP names them tool1, ...)
   bool exact_;
   std::vector<std::string> notes_;
 };

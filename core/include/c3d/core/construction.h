@@ -13,6 +13,7 @@
 
 #include "c3d/core/object.h"
 #include "c3d/core/operation_registry.h"
+#include "c3d/core/user_tool.h"
 
 namespace c3d {
 
@@ -54,6 +55,10 @@ class Construction {
   std::size_t undo_position() const { return cursor_; }
 
   const OperationRegistry& registry() const { return registry_; }
+  /// The user tool of this name (defined by `define_tool`), or null.
+  const UserTool* find_tool(std::string_view name) const;
+  /// User tools in the order they were defined (the PIP's Tools menu).
+  std::vector<const UserTool*> tools() const;
   /// Id of a slot (live or not) for messages and serialization.
   const std::string& id_of_slot(int slot) const;
 
@@ -80,6 +85,16 @@ class Construction {
   CommandOutcome erase(const nlohmann::json& command);
   CommandOutcome undo();
   CommandOutcome redo();
+  /// define_tool: adds a tool (user_tool.h); not an undo step.
+  CommandOutcome define_tool(const nlohmann::json& command);
+  /// Applies a user tool: its expanded steps as one undo step (user_tool.h).
+  CommandOutcome apply_tool(const nlohmann::json& command, const UserTool& tool);
+  /// Parses and evaluates a creating command and adds its slot to `entry`
+  /// without committing. Returns the new object's id.
+  std::string create_into(const nlohmann::json& command, const OperationSpec& op,
+                          HistoryEntry& entry, int64_t& auto_id);
+  /// Takes back the slots `entry` created (newest first), for a rejected tool application.
+  void discard_created(const HistoryEntry& entry);
 
   std::shared_ptr<const Evaluation> evaluate(const Definition& def,
                                              const Evaluation* previous) const;
@@ -103,6 +118,7 @@ class Construction {
   std::vector<HistoryEntry> history_;
   std::size_t cursor_ = 0;
   int64_t auto_id_ = 0;
+  std::vector<std::shared_ptr<const UserTool>> tools_;  // in definition order
   mutable std::vector<uint32_t> visit_mark_;
   mutable uint32_t visit_epoch_ = 0;
 };

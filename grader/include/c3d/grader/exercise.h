@@ -52,6 +52,9 @@ struct Exercise {
   std::string title;
   std::vector<nlohmann::json> given;
   std::vector<std::string> given_ids;  // ids of the objects the given commands create, in order
+  /// Operations and user tools the student may not use ("forbid"); the
+  /// grader reports each use (docs/grader.md "User tools and forbidden operations").
+  std::vector<std::string> forbidden_ops;
   std::vector<Task> tasks;
   Tolerance tolerance;
   std::vector<Vary> vary;

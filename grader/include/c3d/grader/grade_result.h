@@ -44,6 +44,8 @@ struct SessionResult {
   bool graded = false;           // false: broken, hostile or unreadable (see error)
   std::string error;
   std::vector<std::string> warnings;
+  /// Each use of an operation or tool the exercise forbids ("command 7 uses 'midpoint', ...").
+  std::vector<std::string> forbidden;
   double score = 0, max_score = 0;
   std::size_t records = 0, commands = 0;
   uint64_t work = 0;             // work units spent (docs/grader.md "Untrusted sessions")

@@ -21,13 +21,15 @@
 // Widget names (used in UI events and by tests): "menu_left", "menu_right",
 // "tab:<menu>", "op:<operation>" (and "op:<operation>:<choice>" for a choice
 // of a named field such as project's "xy", or for an alternative such as
-// circle's "center"), "sys:<button>", "slider:<field>".
+// circle's "center"), "sys:<button>", "slider:<field>", "tool:inputs" and
+// "tool:save" (the Tools menu's buttons that define a user tool).
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "c3d/core/operation_registry.h"
+#include "c3d/core/user_tool.h"
 #include "c3d/core/vec.h"
 
 namespace c3d::interaction {
@@ -53,7 +55,12 @@ struct PanelGeometry {
   static constexpr int kSystemColumns = 2;
 };
 
-enum class WidgetType : uint8_t { MenuLeft, MenuRight, MenuTab, OpButton, SystemButton, Slider };
+enum class WidgetType : uint8_t { MenuLeft, MenuRight, MenuTab, OpButton, SystemButton, Slider, ToolDefine };
+
+/// The Tools menu's buttons that save part of the construction as a user
+/// tool: Inputs takes the selection as the new tool's inputs, Save the
+/// selection as its outputs and defines the tool (`define_tool`).
+enum class ToolDefineButton : uint8_t { Inputs, Save };
 
 /// The system buttons (right column), in layout order.
 enum class SystemButton : uint8_t {
@@ -100,6 +107,7 @@ struct Widget {
   std::optional<std::string> alternative; // OpButton for one alternative ("center")
   std::optional<SystemButton> system;     // SystemButton
   const SliderSpec* slider = nullptr;     // Slider
+  std::optional<ToolDefineButton> tool_define;  // ToolDefine
   std::string label;                      // text on the widget
 };
 
@@ -118,8 +126,8 @@ class PipLayout {
 
   /// The menu bar's cycle: the seed's 2D, 3D, Construct, Intersect, Transform,
   /// Diffgeo, then every other menu of the registry that has operations
-  /// (Measure), in enum order. Points (built in point mode) and Edit (the
-  /// system buttons) are not on the bar.
+  /// (Measure), in enum order, and last Tools (the user tools). Points (built
+  /// in point mode) and Edit (the system buttons) are not on the bar.
   const std::vector<Menu>& bar() const { return bar_; }
   /// The four menus visible at scroll offset k: bar[(k + i) mod n], i = 0..3.
   std::vector<Menu> visible_menus(int offset) const;
@@ -133,6 +141,9 @@ class PipLayout {
   /// Whether the menu shows the sliders (the menu holds an operation with a
   /// settable field named like a slider: Transform).
   bool shows_sliders(Menu m) const;
+  /// The Tools menu's buttons: one per user tool ("op:<name>"), in definition
+  /// order, after its two define buttons. The tools must outlive the layout's use.
+  void set_tools(const std::vector<const UserTool*>& tools);
 
   /// Every widget on the panel at this scroll offset with this menu open.
   std::vector<Widget> widgets(int offset, std::optional<Menu> open) const;
