@@ -68,10 +68,14 @@ if(TARGET c3d_grader)
   # The integrity tests forge journals with raw SQL (journal_test_support.h's RawDb).
   target_include_directories(c3d_grader_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 endif()
-if(TARGET c3d_grader AND TARGET c3d_sim_synth)
-  # User tools: define_tool and applications in the kernel, at the PIP, performed by the
-  # synthesizer, and exercises that ship or forbid them.
-  c3d_add_module_tests(c3d_user_tools_tests user_tools/*.cpp LIBS c3d::grader c3d::sim_synth)
+# User tools: define_tool and applications in the kernel and at the PIP, performed by the
+# synthesizer, and exercises that ship or forbid them.
+c3d_add_module_tests(c3d_user_tools_tests user_tools/test_*.cpp LIBS c3d::core)
+if(TARGET c3d_sim_synth)
+  c3d_add_module_tests(c3d_user_tools_synth_tests user_tools/synth_*.cpp LIBS c3d::sim_synth)
+endif()
+if(TARGET c3d_grader)
+  c3d_add_module_tests(c3d_user_tools_grader_tests user_tools/grader_*.cpp LIBS c3d::grader)
 endif()
 if(TARGET c3d_ar_runtime)
   c3d_add_module_tests(c3d_ar_tests ar_runtime/*.cpp LIBS c3d::ar_runtime TOOLS c3d-ar c3d-grade)

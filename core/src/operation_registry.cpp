@@ -1,11 +1,13 @@
 #include "c3d/core/operation_registry.h"
 
 #include "c3d/core/errors.h"
+#include "c3d/core/user_tool.h"
 #include "ops/register_ops.h"
 
 namespace c3d {
 
 std::string_view menu_name(Menu m) {
+  if (m == kToolsMenu) return "Tools";
   switch (m) {
     case Menu::Points: return "Points";
     case Menu::TwoD: return "2D";
@@ -16,7 +18,6 @@ std::string_view menu_name(Menu m) {
     case Menu::Diffgeo: return "Diffgeo";
     case Menu::Measure: return "Measure";
     case Menu::Edit: return "Edit";
-    case Menu::Tools: return "Tools";
   }
   return "?";
 }

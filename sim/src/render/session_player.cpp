@@ -7,6 +7,7 @@
 #include "c3d/core/interaction/pose.h"
 #include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/interaction/user_colors.h"
+#include "c3d/core/user_tool.h"
 
 namespace c3d::sim::render {
 
@@ -46,6 +47,7 @@ namespace {
 std::optional<Menu> menu_by_name(const std::string& name) {
   for (int i = 0; i <= static_cast<int>(Menu::Edit); ++i)
     if (menu_name(static_cast<Menu>(i)) == name) return static_cast<Menu>(i);
+  if (name == menu_name(kToolsMenu)) return kToolsMenu;
   return std::nullopt;
 }
 

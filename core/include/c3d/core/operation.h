@@ -25,8 +25,7 @@ using Mover = std::function<std::vector<std::pair<std::string, FieldValue>>(
     const BuildInputs&, const Vec3& target)>;
 
 /// The PIP menus of Construct3D (seed figures 21-22).
-/// Tools holds the user tools of the construction (user_tool.h), none built in.
-enum class Menu : uint8_t { Points, TwoD, ThreeD, Construct, Intersect, Transform, Diffgeo, Measure, Edit, Tools };
+enum class Menu : uint8_t { Points, TwoD, ThreeD, Construct, Intersect, Transform, Diffgeo, Measure, Edit };
 std::string_view menu_name(Menu m);
 
 struct OperationSpec {

@@ -154,6 +154,7 @@ class PipLayout {
   const OperationRegistry& registry_;
   std::vector<Menu> bar_;
   std::vector<std::vector<OpButton>> buttons_;  // by Menu
+  std::vector<OpButton> tool_buttons_;          // kToolsMenu
 };
 
 /// Help note of a widget (the text shown at the top of the PIP while the pen
