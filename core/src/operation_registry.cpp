@@ -1,11 +1,13 @@
 #include "c3d/core/operation_registry.h"
 
 #include "c3d/core/errors.h"
+#include "c3d/core/user_tool.h"
 #include "ops/register_ops.h"
 
 namespace c3d {
 
 std::string_view menu_name(Menu m) {
+  if (m == kToolsMenu) return "Tools";
   switch (m) {
     case Menu::Points: return "Points";
     case Menu::TwoD: return "2D";
