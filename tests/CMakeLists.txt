@@ -126,6 +126,6 @@ if(C3D_NODE AND TARGET c3d-class)
     get_filename_component(stem ${test_file} NAME_WE)
     add_test(NAME classroom_web_${stem} COMMAND ${C3D_NODE} ${test_file})
     set_tests_properties(classroom_web_${stem} PROPERTIES TIMEOUT 300 LABELS browser ENVIRONMENT
-      "C3D_CLASS_BINARY=$<TARGET_FILE:c3d-class>;C3D_GRADE_BINARY=$<TARGET_FILE:c3d-grade>;C3D_WEB_ROOT=${CMAKE_SOURCE_DIR}/classroom/web/dist")
+      "C3D_CLASS_BINARY=$<TARGET_FILE:c3d-class>;C3D_GRADE_BINARY=$<TARGET_FILE:c3d-grade>;C3D_BINARY=$<TARGET_FILE:c3d>;C3D_SIM_BINARY=$<TARGET_FILE:c3d-sim>;C3D_WEB_ROOT=${CMAKE_SOURCE_DIR}/classroom/web/dist")
   endforeach()
 endif()

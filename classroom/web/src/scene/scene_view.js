@@ -55,6 +55,7 @@ export class SceneView {
     this.avatars = new Map();   // index -> Avatar
     this.pips = new Map();      // index -> PipPanel
     this.panelSize = [PANEL_WIDTH, PANEL_HEIGHT];
+    this.localPoses = { pen: null, pip: null };   // the viewer's own devices where this page tracks them
     this.tasks = [];
     this.preview = null;
     this.lastError = null;
@@ -271,17 +272,31 @@ export class SceneView {
         this.avatarsRoot.add(avatar.pen, avatar.head);
       }
       const own = index === this.viewerUser;
+      const local = own ? this.localPoses : {};
       // No head where the camera is (the student's own, or the user the teacher looks through).
-      avatar.update(U.poseOf(user, 'pen'), U.poseOf(user, 'hmd'), { showHead: index !== this.cameraUser, connected: U.connectedOf(user) });
+      avatar.update(local.pen ?? U.poseOf(user, 'pen'), U.poseOf(user, 'hmd'), { showHead: index !== this.cameraUser, connected: U.connectedOf(user) });
       if (own || this.drawAllPips) {
         const pip = this.pipFor(index);
-        pip.setPose(U.connectedOf(user) ? U.poseOf(user, 'pip') : null);
+        pip.setPose(U.connectedOf(user) ? local.pip ?? U.poseOf(user, 'pip') : null);
         pip.setState({
           hovered: U.hoveredWidgetOf(user), open: U.menuOf(user).open, help: U.helpOf(user),
           status: U.statusOf(user), pointMode: U.pointModeOf(user),
         });
       }
     }
+  }
+
+  /**
+   * The viewer's own pen and PIP where the page tracks them now (a headset), drawn there instead of
+   * where the server's last echo put them; null gives the echo back.
+   */
+  setLocalDevicePoses({ pen = null, pip = null }) {
+    this.localPoses = { pen, pip };
+    const own = this.viewerUser === null ? null : this.users.get(this.viewerUser);
+    if (!own) return;
+    const connected = U.connectedOf(own);
+    this.avatars.get(this.viewerUser)?.update(pen ?? U.poseOf(own, 'pen'), U.poseOf(own, 'hmd'), { showHead: this.viewerUser !== this.cameraUser, connected });
+    this.pips.get(this.viewerUser)?.setPose(connected ? pip ?? U.poseOf(own, 'pip') : null);
   }
 
   pipFor(index) {

@@ -13,6 +13,7 @@ import { Hud } from './hud.js';
 import { installTestHook } from './test_hook.js';
 import { installEmulation } from '../xr/emulation.js';
 import { XrSession, supportedMode } from '../xr/xr_session.js';
+import { initialHand, attachHandToggle } from '../xr/handedness.js';
 
 const GIVE_UP_AFTER = 3;   // refused attempts before a first connection: a wrong code, most likely
 
@@ -51,6 +52,8 @@ function join({ code, name }) {
   app.detachKeys ??= attachKeys(window, (key, down) => app.sender.discrete({ key, down }), (e) => e.target instanceof HTMLInputElement);
 }
 
+const inHeadset = () => Boolean(app.xr?.session);
+
 function onMessage(message) {
   if (message?.type === 'welcome') {
     // A fresh connection: the server sends its whole state again, so everything old goes.
@@ -60,8 +63,11 @@ function onMessage(message) {
     view.setViewer(app.user);
     hud.setConnection(`${app.name} (user ${app.user}) in ${app.room ?? '?'}`, 'open');
     view.handleMessage(message);
-    app.camera.sendPose();   // the server learns where this student looks from the start
-    app.pipPlaced = false;
+    app.xr?.onWelcome(message.placement);
+    // In a headset the head and the PIP are tracked; on a desktop the server learns where this
+    // student looks from the start.
+    app.pipPlaced = inHeadset();
+    if (!inHeadset()) app.camera.sendPose();
     return;
   }
   view.handleMessage(message);
@@ -101,25 +107,49 @@ app.onBinary = (buffer) => view.handleBinary(buffer);
 
 /** WebXR where the browser offers it: a button (immersive-ar first, else immersive-vr). */
 async function offerXr(device) {
-  const xr = () => (app.xr ??= new XrSession(view, app.sender));
-  if (device) {
-    window.c3dXR = {
-      device,
-      enter: (mode) => xr().enter(mode),
-      get frames() { return app.xr?.frames ?? 0; },
-      get mode() { return app.xr?.session ? app.xr.mode : null; },
-    };
-  }
+  const xr = app.xr;
+  if (device) installXrTestHook(device, xr);
   const mode = await supportedMode();
   if (!mode) return;
   const button = document.querySelector('#enter-xr');
   button.textContent = mode === 'immersive-ar' ? 'Enter AR' : 'Enter VR';
   button.hidden = false;
-  button.onclick = () => xr().enter(mode).catch((e) => hud.setError(`WebXR: ${e.message}`));
+  button.onclick = () => xr.enter(mode).catch((e) => hud.setError(`WebXR: ${e.message}`));
+  attachHandToggle(document.querySelector('#hand'), () => xr.hand, (hand) => xr.setHand(hand));
+}
+
+/** window.c3dXR (classroom.md, test mode): the emulated device and what the headset session does. */
+function installXrTestHook(device, xr) {
+  window.c3dXR = {
+    device,
+    enter: (mode) => xr.enter(mode),
+    get frames() { return xr.frames; },
+    get mode() { return xr.session ? xr.mode : null; },
+    get hand() { return xr.hand; },
+    setHand: (hand) => xr.setHand(hand),
+    /** The placement in use ({pos, rot}: the world frame in the turned XR frame) and how often placed here. */
+    get placement() { return xr.placement.toWire(); },
+    get placements() { return xr.placements; },
+    /** The hands as the last frame read them: {pen: {pos, rot, buttons, hand}, pip: {..., modifier}} in the world. */
+    get input() {
+      const out = {};
+      for (const [k, v] of Object.entries(xr.input)) {
+        if (!v) continue;
+        const w = xr.placement.toWorld(v.pose);
+        out[k] = { pos: w.position.toArray(), rot: [w.quaternion.w, w.quaternion.x, w.quaternion.y, w.quaternion.z], buttons: v.buttons, modifier: v.modifier, hand: v.hand };
+      }
+      return out;
+    },
+    /** The own highlight the last frames showed, and when (performance.now(), ms) the first of them was rendered. */
+    get shown() { return { ...xr.shown }; },
+    stats: () => xr.stats.summary(),
+    resetStats: () => xr.stats.reset(),
+  };
 }
 
 // The emulated headset (test mode) must be in place before anything asks for navigator.xr.
 const emulated = await installEmulation();
+if (navigator.xr) app.xr = new XrSession(view, app.sender, { hand: initialHand(), ownUser: () => app.user });
 const params = joinParamsFromUrl();
 if (params) {
   form.hidden = true;

@@ -39,6 +39,11 @@ export class Sender {
     this.flush();
   }
 
+  /** Forgets the poses that wait (they were mapped in a frame that no longer holds). */
+  dropPoses() {
+    this.latest.clear();
+  }
+
   /** Forgets what waits (a new connection starts from the present). */
   reset() {
     this.queue = [];

@@ -1,6 +1,7 @@
 // WebXR's reference spaces are y up, construction.md's world z up. classroom.md: an XR pose maps to
-// the world by (x, y, z)_xr -> (x, -z, y) (a +90 degree turn about x), then the room's placement (the
-// identity until a user places the world; placing is not done yet). Device conventions (session.md):
+// the world by (x, y, z)_xr -> (x, -z, y) (a +90 degree turn about x: "the turned frame"), then the
+// room's placement (placement.js; the identity until the user places the world). The functions here
+// give poses in the turned frame. Device conventions (session.md):
 // the HMD looks along its -z with +y up, as XR's viewer does, so its rotation maps as it is; the pen's
 // +x is the target ray's direction (XR's ray runs along -z); the PIP's panel is its xy plane.
 import * as THREE from 'three';
@@ -15,7 +16,7 @@ const PANEL_IN_GRIP = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(
 const PANEL_OFFSET = new THREE.Vector3(0, 0, -0.12);
 export const PEN_TIP_DISTANCE = 0.08;   // metres in front of the controller along its ray
 
-/** A world pose {position, quaternion} from an XRRigidTransform (or anything with position/orientation). */
+/** A pose {position, quaternion} of the turned frame from an XRRigidTransform (or anything with position/orientation). */
 export function worldPoseOf(transform, { offset = null, turn = null } = {}) {
   const p = transform.position;
   const o = transform.orientation;
@@ -30,12 +31,20 @@ export function hmdPose(viewerTransform) {
   return worldPoseOf(viewerTransform);
 }
 
-/** The pen from the right controller's target ray: the tip PEN_TIP_DISTANCE along the ray. */
+/** The pen from the pen hand's controller's target ray: the tip PEN_TIP_DISTANCE along the ray. */
 export function penPose(targetRayTransform) {
   return worldPoseOf(targetRayTransform, { offset: new THREE.Vector3(0, 0, -PEN_TIP_DISTANCE), turn: PEN_IN_RAY });
 }
 
-/** The PIP from the left controller's grip. */
+/**
+ * The pen from a tracked hand's index fingertip: the tip at the joint, its +x along the finger (a
+ * joint's -z runs along its bone towards the tip, as a target ray's does).
+ */
+export function fingertipPenPose(jointTransform) {
+  return worldPoseOf(jointTransform, { turn: PEN_IN_RAY });
+}
+
+/** The PIP from the PIP hand's grip. */
 export function pipPose(gripTransform) {
   return worldPoseOf(gripTransform, { offset: PANEL_OFFSET, turn: PANEL_IN_GRIP });
 }

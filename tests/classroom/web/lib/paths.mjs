@@ -10,15 +10,20 @@ export const WEB_DIR = join(REPO, 'classroom', 'web');
 export const WEB_ROOT = process.env.C3D_WEB_ROOT ?? join(WEB_DIR, 'dist');
 export const SERVER_BINARY = process.env.C3D_CLASS_BINARY ?? '/work/main/build/bin/c3d-class';
 export const GRADE_BINARY = process.env.C3D_GRADE_BINARY ?? '/work/main/build/bin/c3d-grade';
+export const C3D_BINARY = process.env.C3D_BINARY ?? '/work/main/build/bin/c3d';
+export const SIM_BINARY = process.env.C3D_SIM_BINARY ?? '/work/main/build/bin/c3d-sim';
 export const CHROMIUM = process.env.C3D_CHROMIUM ?? '/usr/bin/chromium';
 export const TWO_CYLINDERS = join(REPO, 'recordings', 'exercises', 'two-cylinders', 'exercise.json');
+export const HELIX_CURVATURE = join(REPO, 'tests', 'classroom', 'web', 'exercises', 'helix-curvature.json');
 export const REFERENCE_DIR = join(REPO, 'tests', 'classroom', 'web', 'reference');
 
 export const requireFromWeb = createRequire(join(WEB_DIR, 'package.json'));
 
 /** Fails early, with what to do, when something the tests need is not there. */
-export function checkPrerequisites({ grader = false } = {}) {
+export function checkPrerequisites({ grader = false, tools = false } = {}) {
   const missing = [];
+  if (tools && !existsSync(C3D_BINARY)) missing.push(`${C3D_BINARY} (set C3D_BINARY)`);
+  if (tools && !existsSync(SIM_BINARY)) missing.push(`${SIM_BINARY} (set C3D_SIM_BINARY)`);
   if (!existsSync(join(WEB_ROOT, 'index.html'))) missing.push(`${WEB_ROOT}/index.html (cd classroom/web && npm ci && npm run build)`);
   if (!existsSync(SERVER_BINARY)) missing.push(`${SERVER_BINARY} (set C3D_CLASS_BINARY)`);
   if (grader && !existsSync(GRADE_BINARY)) missing.push(`${GRADE_BINARY} (set C3D_GRADE_BINARY)`);

@@ -1,16 +1,16 @@
 // The real classroom server for a test: `c3d-class serve` on a free port of 127.0.0.1 with a fresh
-// data directory (or a given one, for a restart), the built pages and the two-cylinder exercise. It
-// reads the address and the teacher token from the server's stdout, and stops it with SIGTERM,
-// expecting exit code 0 (every journal closed).
+// data directory (or a given one, for a restart), the built pages and the two-cylinder exercise (and
+// any other given). It reads the address and the teacher token from the server's stdout, and stops it
+// with SIGTERM, expecting exit code 0 (every journal closed).
 import { spawn } from 'node:child_process';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { SERVER_BINARY, WEB_ROOT, TWO_CYLINDERS } from './paths.mjs';
 
-export async function startServer({ dataDir = mkdtempSync(join(tmpdir(), 'c3d-class-web-')), token, port = 0, timeoutMs = 30000 } = {}) {
+export async function startServer({ dataDir = mkdtempSync(join(tmpdir(), 'c3d-class-web-')), token, port = 0, timeoutMs = 30000, exercises = [] } = {}) {
   const args = ['serve', '--data', dataDir, '--port', String(port), '--host', '127.0.0.1', '--web-root', WEB_ROOT,
-    '--exercise', TWO_CYLINDERS];
+    '--exercise', TWO_CYLINDERS, ...exercises.flatMap((e) => ['--exercise', e])];
   if (token) args.push('--teacher-token', token);
   const child = spawn(SERVER_BINARY, args, { stdio: ['ignore', 'pipe', 'pipe'] });
   let stdout = '';
