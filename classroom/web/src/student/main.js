@@ -142,6 +142,17 @@ function installXrTestHook(device, xr) {
     },
     /** The own highlight the last frames showed, and when (performance.now(), ms) the first of them was rendered. */
     get shown() { return { ...xr.shown }; },
+    /**
+     * Where this page draws user `index`'s pen tip and head, in the scene's frame (the XR reference
+     * space while in a session): {pen, head}, each [x, y, z] or null when not shown.
+     */
+    drawnAvatar(index) {
+      const avatar = view.avatars.get(index);
+      if (!avatar) return null;
+      const at = (mesh) => (mesh.visible ? mesh.getWorldPosition(mesh.position.clone()).toArray() : null);
+      view.world.updateMatrixWorld(true);
+      return { pen: at(avatar.pen), head: at(avatar.head) };
+    },
     stats: () => xr.stats.summary(),
     resetStats: () => xr.stats.reset(),
   };

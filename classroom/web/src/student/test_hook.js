@@ -36,6 +36,8 @@ export function installTestHook(app) {
     users() { return [...view.users].map(([index, u]) => ({ index, ...u })); },
     tasks() { return view.tasks; },
     widgets() { return view.pips.get(app.user)?.widgets.map((w) => w.name) ?? []; },
+    /** A widget's rect on the user's PIP, as the server laid it out (panel metres), or null. */
+    widgetRect(name) { return view.pips.get(app.user)?.widget(name)?.rect ?? null; },
     /** The page position of a world point, or null behind the camera. */
     screenOf(xyz) { return toScreen(new THREE.Vector3(...xyz)); },
     /** The page position of a widget of the user's PIP (its centre), or null. */
