@@ -3,10 +3,12 @@
 // Where to put a controller comes from this file's own copy of classroom.md's mapping (the test's
 // reference, written apart from the page's xr_mapping.js): XR (x, y, z) -> turned (x, -z, y), the pen
 // tip 8 cm along the controller's ray (its -z), the pen's +x along the ray, then the placement.
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { waitFor } from './harness.mjs';
-import { requireFromWeb } from './paths.mjs';
+import { WEB_DIR } from './paths.mjs';
 
-export const THREE = requireFromWeb('three');
+export const THREE = await import(pathToFileURL(join(WEB_DIR, 'node_modules', 'three', 'build', 'three.module.js')).href);
 const { Vector3, Quaternion } = THREE;
 
 export const TIP_DISTANCE = 0.08;
