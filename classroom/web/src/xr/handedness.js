@@ -15,7 +15,10 @@ function stored() {
 
 export function initialHand(search = location.search) {
   const asked = new URLSearchParams(search).get('hand');
-  if (HANDS.includes(asked)) return asked;
+  if (HANDS.includes(asked)) {
+    rememberHand(asked);
+    return asked;
+  }
   const remembered = stored();
   return HANDS.includes(remembered) ? remembered : 'right';
 }

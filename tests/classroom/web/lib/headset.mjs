@@ -13,7 +13,7 @@ const { Vector3, Quaternion } = THREE;
 
 export const TIP_DISTANCE = 0.08;
 const XR_TO_TURNED = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 2);
-const PEN_IN_RAY = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), Math.PI / 2);
+export const PEN_IN_RAY = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), Math.PI / 2);
 
 export const quatXyzw = (q) => [q.x, q.y, q.z, q.w];
 export const quatWire = (q) => [q.w, q.x, q.y, q.z];
