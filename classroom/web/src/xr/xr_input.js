@@ -28,14 +28,23 @@ function pipOf(frame, space, source) {
   return { pose: pipPose(grip.transform), modifier: pressed(source.gamepad, 0), hand: Boolean(source.hand) };
 }
 
-/** {pen, pip}: each null when its hand is not tracked in this frame. */
+/**
+ * {pen, pip}: each null when its hand is not tracked in this frame. Only tracked pointers (a
+ * controller, a tracked hand) give poses; a gaze or a screen touch is not a pen. A transient pointer
+ * (visionOS: it exists while the hand pinches, aimed along the gaze) is taken as its hand's press.
+ */
 export function readHands(frame, space, penHand) {
   const pipHand = otherHand(penHand);
   let pen = null;
   let pip = null;
+  const transient = new Set();
   for (const source of frame.session.inputSources) {
+    if (source.targetRayMode === 'transient-pointer') transient.add(source.handedness);
+    if (source.targetRayMode !== 'tracked-pointer') continue;
     if (source.handedness === penHand && !pen) pen = penOf(frame, space, source);
     else if (source.handedness === pipHand && !pip) pip = pipOf(frame, space, source);
   }
+  if (pen && transient.has(penHand)) pen.buttons |= 1;
+  if (pip && transient.has(pipHand)) pip.modifier = true;
   return { pen, pip };
 }
