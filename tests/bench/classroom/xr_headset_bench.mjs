@@ -71,7 +71,7 @@ async function highlightLatency(page, points, rounds) {
   for (let i = 0; i < rounds; ++i) {
     const p = points[(i * 7) % points.length];
     await setDevice(page, 'right', empty, q);
-    await waitFor(page, 'no highlight', () => window.c3dXR.shown.highlight === null);
+    await waitFor(page, 'no highlight', () => window.c3dXR.shown.highlight === null, [], 120000);
     const tip = controllerForTip(placement.worldToXr(p.at), q).toArray();
     const t0 = await page.evaluate((tip) => {
       const c = window.c3dXR.device.controllers.right;
@@ -79,7 +79,7 @@ async function highlightLatency(page, points, rounds) {
       c.position.set(tip[0], tip[1], tip[2]);
       return t;
     }, tip);
-    const shown = await waitFor(page, `the highlight on ${p.id}`, (id) => window.c3dXR.shown.highlight === id && window.c3dXR.shown, [p.id]);
+    const shown = await waitFor(page, `the highlight on ${p.id}`, (id) => window.c3dXR.shown.highlight === id && window.c3dXR.shown, [p.id], 120000);
     out.push(shown.at - t0);
   }
   return quantiles(out);
@@ -101,6 +101,7 @@ try {
     await setDevice(page, 'head', new THREE.Vector3(0, 1.2, 0.6), new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(1, 0, 0), -0.5));
     results[label] = { frames: await frameCost(page, SECONDS) };
     results[label].latency = await highlightLatency(page, points, ROUNDS);
+    console.log(label, JSON.stringify(results[label]));
     await page.close();
   }
 } finally {

@@ -11,7 +11,7 @@ import { startServerFor } from './lib/server.mjs';
 import { TeacherApi } from './lib/api.mjs';
 import { launchBrowser } from './lib/browser.mjs';
 import { waitForObjects } from './lib/student.mjs';
-import { THREE, PlacementRef, expectedPen, setDevice, ownEntry } from './lib/headset.mjs';
+import { THREE, PlacementRef, expectedPen, setDevice, ownEntry, openHeadset } from './lib/headset.mjs';
 import { HeadsetStudent } from './lib/headset_student.mjs';
 import { downloadJournal, gradeTasks, replayVerify, exportRecords, eventData, renderSnapshot, drawnPixels } from './lib/journal_tools.mjs';
 
@@ -46,18 +46,9 @@ await runTest('headset: the helix curvature circle with controllers alone, place
   const browser = await launchBrowser();
   t.cleanup(() => browser.close());
   const page = await browser.newPage(t.log);
-  const url = new URL(server.url);
-  url.searchParams.set('code', room.code);
-  url.searchParams.set('name', 'hana');
-  url.searchParams.set('emulate', 'quest3');
-  await page.goto(url.href, { waitUntil: 'load' });
-  await waitFor(page, 'the emulated headset and the connection', () => window.c3dXR?.device && window.c3d.state === 'open');
-  await waitForObjects(page, GIVEN);
-  const mode = await page.evaluate(async () => { await window.c3dXR.enter('immersive-ar'); return window.c3dXR.mode; });
-  t.check(mode === 'immersive-ar', 'the session is immersive-ar', String(mode));
-  await waitFor(page, 'XR frames', () => window.c3dXR.frames > 5);
-  const user = await page.evaluate(() => window.c3d.user);
+  const user = await openHeadset(page, server, room.code, 'hana');   // immersive-ar, or it throws
   t.check(user === 0, 'hana is user 0 (hmd0, pen0, pip0)', String(user));
+  await waitForObjects(page, GIVEN);
 
   await setDevice(page, 'head', HEAD.position, HEAD.quaternion);
   await setDevice(page, 'left', PIP_GRIP.position, PIP_GRIP.quaternion);

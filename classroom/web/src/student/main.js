@@ -153,6 +153,7 @@ function installXrTestHook(device, xr) {
       view.world.updateMatrixWorld(true);
       return { pen: at(avatar.pen), head: at(avatar.head) };
     },
+    eyePixelsOf: (xyz) => xr.eyePixelsOf(xyz),
     stats: () => xr.stats.summary(),
     resetStats: () => xr.stats.reset(),
   };

@@ -13,6 +13,7 @@ import { Placement } from './placement.js';
 import { FrameStats } from './frame_stats.js';
 import { wireVector, wireQuaternion } from '../scene/poses.js';
 import * as U from '../scene/user_state.js';
+import * as THREE from 'three';
 
 export async function supportedMode() {
   if (!navigator.xr) return null;
@@ -157,6 +158,22 @@ export class XrSession {
     const own = this.view.users.get(this.ownUser());
     const highlight = own ? U.highlightOf(own) : null;
     if (highlight !== this.shown.highlight) this.shown = { highlight, at: now, frame: this.frames };
+  }
+
+  /**
+   * Where a world point is drawn in each eye of the last XR frame: [[x, y] per eye] in pixels of
+   * the drawing buffer, y down (as a snapshot PNG has them), or null outside a session.
+   */
+  eyePixelsOf(worldPoint) {
+    if (!this.session) return null;
+    const renderer = this.view.renderer;
+    const height = renderer.getContext().drawingBufferHeight;
+    const scenePoint = new THREE.Vector3(...worldPoint).applyMatrix4(this.view.world.matrixWorld);
+    return renderer.xr.getCamera().cameras.map((eye) => {
+      const v = scenePoint.clone().project(eye);
+      const vp = eye.viewport;
+      return [vp.x + ((v.x + 1) / 2) * vp.z, height - (vp.y + ((v.y + 1) / 2) * vp.w)];
+    });
   }
 
   onEnd() {

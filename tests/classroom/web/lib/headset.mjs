@@ -66,7 +66,7 @@ export async function openHeadset(page, server, code, name, { hand = null } = {}
   await waitFor(page, `${name}: the emulated headset and the connection`, () => window.c3dXR?.device && window.c3d.state === 'open' && Number.isInteger(window.c3d.user));
   const mode = await page.evaluate(async () => { await window.c3dXR.enter('immersive-ar'); return window.c3dXR.mode; });
   if (mode !== 'immersive-ar') throw new Error(`${name}: the session is ${mode}, not immersive-ar`);
-  await waitFor(page, `${name}: XR frames`, () => window.c3dXR.frames > 5);
+  await waitFor(page, `${name}: XR frames`, () => window.c3dXR.frames > 5, [], 60000);
   return page.evaluate(() => window.c3d.user);
 }
 
