@@ -14,6 +14,7 @@ import { FrameStats } from './frame_stats.js';
 import { wireVector, wireQuaternion } from '../scene/poses.js';
 import * as U from '../scene/user_state.js';
 import * as THREE from 'three';
+import { HEADSET_LIMITS, DESKTOP_LIMITS } from '../student/sender.js';
 
 export async function supportedMode() {
   if (!navigator.xr) return null;
@@ -106,6 +107,7 @@ export class XrSession {
     this.session = session;
     this.mode = mode;
     this.usePlacement(this.placement);
+    this.sender.setLimits(HEADSET_LIMITS);
     if (mode === 'immersive-ar') this.view.scene.background = null;   // passthrough
     this.view.suspendLoop = true;   // the XR frame loop renders now
     renderer.setAnimationLoop((time, frame) => this.onFrame(frame));
@@ -180,6 +182,7 @@ export class XrSession {
     const renderer = this.view.renderer;
     renderer.setAnimationLoop(null);
     renderer.xr.enabled = false;
+    this.sender.setLimits(DESKTOP_LIMITS);
     this.view.world.position.set(0, 0, 0);
     this.view.world.quaternion.identity();
     this.view.setLocalDevicePoses({ pen: null, pip: null });
