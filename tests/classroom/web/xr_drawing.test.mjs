@@ -11,6 +11,8 @@ import { launchBrowser } from './lib/browser.mjs';
 import { waitForObjects } from './lib/student.mjs';
 import { THREE, openHeadset, setDevice, widgetWorld } from './lib/headset.mjs';
 import { join } from 'node:path';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 
 const { PNG } = requireFromWeb('pngjs');
 const { Vector3, Quaternion } = THREE;
@@ -43,17 +45,21 @@ await runTest('headset: both eyes draw the construction with depth, translucency
   await setDevice(page, 'right', new Vector3(0.3, 0.5, 0.3), new Quaternion());   // the pen out of the way
   await waitFor(page, 'the head and the PIP at the server', () => {
     const own = window.c3d.users().find((u) => u.index === window.c3d.user);
-    return own?.hmd && Math.abs(own.hmd.pos[2] - 1.0) < 1e-6 && own.pip && Math.abs(own.pip.pos[2] - 0.8) < 1e-6;
+    // The PIP's centre is ahead of the grip (and IWER's grip is offset from the controller): near x = -0.12.
+    return own?.hmd && Math.abs(own.hmd.pos[2] - 1.0) < 1e-6 && own.pip && Math.abs(own.pip.pos[0] + 0.12) < 0.05;
   });
   await waitFor(page, 'the PIP widgets', () => window.c3d.widgets().includes('menu_right'));
   const png = await snapshot(page);
-  t.log(`snapshot ${png.width} x ${png.height}`);
+  const saved = join(mkdtempSync(join(tmpdir(), 'c3d-xr-drawing-')), 'eyes.png');
+  writeFileSync(saved, PNG.sync.write(png));
+  t.log(`snapshot ${png.width} x ${png.height}: ${saved}`);
   const eyesA = await page.evaluate(() => window.c3dXR.eyePixelsOf([-0.06, 0.4, 1.0]));
   t.check(eyesA?.length === 2, 'two eyes', JSON.stringify(eyesA));
   const half = png.width / 2;
   t.check(eyesA[0][0] < half && eyesA[1][0] >= half, 'A is in the left half for the left eye and in the right half for the right eye', JSON.stringify(eyesA));
   const disparity = eyesA[0][0] - (eyesA[1][0] - half);
   t.check(disparity > 2, 'a near point has a disparity between the eyes (stereo)', `${disparity} px`);
+  t.log(`A at ${JSON.stringify(eyesA)}`);
   for (const [i, p] of eyesA.entries()) {
     const c = pixel(png, p);
     t.check(c[3] === 255 && Math.max(c[0], c[1], c[2]) > 60, `eye ${i}: A is drawn, opaque, at its projection`, JSON.stringify(c));
@@ -72,11 +78,11 @@ await runTest('headset: both eyes draw the construction with depth, translucency
   }
 
   // The PIP at the left hand: a widget's centre (from the server's layout) drawn opaque in both eyes.
-  const widget = await widgetWorld(page, 'menu_right', 0);
+  const widget = await widgetWorld(page, 'sys:point', 0);
   const eyesW = await page.evaluate((w) => window.c3dXR.eyePixelsOf(w), widget);
   for (const [i, p] of eyesW.entries()) {
     const inside = p[0] >= (i ? half : 0) && p[0] < (i ? png.width : half) && p[1] >= 0 && p[1] < png.height;
-    t.check(inside, `eye ${i}: the PIP's menu_right is in view`, JSON.stringify(p));
+    t.check(inside, `eye ${i}: the PIP's Point button is in view`, JSON.stringify(p));
     if (inside) t.check(pixel(png, p)[3] === 255, `eye ${i}: the PIP is drawn there, opaque`, JSON.stringify(pixel(png, p)));
   }
   t.check(page.errors.length === 0, 'no uncaught error in the page', page.errors.join('; '));

@@ -7,6 +7,7 @@ export async function installEmulation() {
   if (mode !== 'quest3') return null;
   const { XRDevice, metaQuest3 } = await import('iwer');
   const device = new XRDevice(metaQuest3);
+  device.stereoEnabled = true;   // two eyes, as the headset has (IWER draws one view unless asked)
   device.installRuntime({ forceInstall: true });
   return device;
 }
