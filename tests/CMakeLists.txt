@@ -128,4 +128,7 @@ if(C3D_NODE AND TARGET c3d-class)
     set_tests_properties(classroom_web_${stem} PROPERTIES TIMEOUT 300 LABELS browser ENVIRONMENT
       "C3D_CLASS_BINARY=$<TARGET_FILE:c3d-class>;C3D_GRADE_BINARY=$<TARGET_FILE:c3d-grade>;C3D_BINARY=$<TARGET_FILE:c3d>;C3D_SIM_BINARY=$<TARGET_FILE:c3d-sim>;C3D_WEB_ROOT=${CMAKE_SOURCE_DIR}/classroom/web/dist")
   endforeach()
+  # The headset's whole task (place, build, grade, replay, render) takes about a minute on a quiet
+  # machine and four on one loaded by parallel builds.
+  set_tests_properties(classroom_web_xr_helix_task PROPERTIES TIMEOUT 600)
 endif()
