@@ -3,7 +3,8 @@
 // degrees about the vertical and shifted), each student places the world on the same mark with the
 // pen along the mark's arrow, and then the same physical pen pose gives the same world pose in both
 // journaled streams (within 1e-6 m), and each page draws the other's pen and head where they
-// physically are in its own reference space.
+// physically are in its own reference space. Re-placing on another mark moves the world for that
+// student alone, and is journaled.
 import { runTest, waitFor, near } from './lib/harness.mjs';
 import { checkPrerequisites, HELIX_CURVATURE } from './lib/paths.mjs';
 import { startServerFor } from './lib/server.mjs';
@@ -95,14 +96,27 @@ await runTest('headsets: two users with different XR origins place on the same m
   }
 
   // The journal: the last pen0 and pen1 samples (the pointed pose) agree.
-  const records = exportRecords(await downloadJournal(api, room.room));
+  let records = exportRecords(await downloadJournal(api, room.room));
   const last = (device) => records.filter((r) => r.sample?.device === device).at(-1)?.sample;
   const [pen0, pen1] = [last('pen0'), last('pen1')];
   const journalGap = Math.hypot(...pen0.pos.map((v, i) => v - pen1.pos[i]));
   t.check(journalGap < 1e-6, 'the journaled pen positions of the two users for the same physical point agree', `${journalGap} m`);
   const rotGap = Math.max(...pen0.rot.map((v, i) => Math.abs(v - pen1.rot[i])));
   t.check(rotGap < 1e-6, 'and so do their rotations', String(rotGap));
-  const placements = records.filter((r) => r.class_placement ?? (r.event?.key === 'class_placement'));
-  t.check(placements.length === 2, 'two placements journaled, one per user', String(placements.length));
+  const placementsIn = (list) => list.filter((r) => r.class_placement ?? (r.event?.key === 'class_placement'));
+  t.check(placementsIn(records).length === 2, 'two placements journaled, one per user', String(placementsIn(records).length));
+
+  // Re-placing: ines places again on a mark 10 cm further along the arrow; the pointed spot is
+  // then 10 cm nearer the origin along the world's x, for her only.
+  const further = MARK.clone().add(new Vector3(0, 0, -0.1).applyQuaternion(ARROW));
+  await a.student.place(toXr(a.frame, further), 'left');
+  const q = rotToXr(a.frame, POINTED.quaternion);
+  const controller = controllerForTip(toXr(a.frame, POINTED.position), q);
+  await setDevice(a.page, 'right', controller, q);
+  const replaced = expectedPen(a.student.placement, controller, q).position.toArray();
+  await waitForPen(a.page, replaced, null, 'ines\'s pen after re-placing');
+  t.check(near(replaced, [expected[0] - 0.1, expected[1], expected[2]], 1e-6), 're-placed 10 cm along the arrow: the spot is 10 cm less along world x', JSON.stringify(replaced));
+  records = exportRecords(await downloadJournal(api, room.room));
+  t.check(placementsIn(records).length === 3, 'the re-placement journaled as a third placement', String(placementsIn(records).length));
   for (const s of students) t.check(s.page.errors.length === 0, `no uncaught error in ${s.name}'s page`, s.page.errors.join('; '));
 });
