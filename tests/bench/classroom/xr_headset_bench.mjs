@@ -1,7 +1,8 @@
 // Headset figures in the emulated Quest 3 (docs/benchmarks.md, "Classroom (headset)"):
 // (1) latency from setting a controller pose to the first XR frame that shows the server's highlight
 //     it caused (both read from performance.now() in the page: the pose set, then the frame after
-//     whose render the own user's highlight changed, which needs the server's echo);
+//     whose render the own user's highlight changed, which needs the server's echo), and to the
+//     arrival of the server's message with that highlight;
 // (2) what an XR frame costs in the page (tracking, sending, both eyes' render calls) and the frames'
 //     spacing, with the 6 objects of the helix exercise and with a 200-object construction.
 // Under emulation the spacing is bound by SwiftShader: IWER's frame loop starts each frame with a
@@ -68,6 +69,7 @@ async function highlightLatency(page, points, rounds) {
   const q = new THREE.Quaternion();
   const empty = controllerForTip(placement.worldToXr([0, 0, 1.5]), q);
   const out = [];
+  const echo = [];
   for (let i = 0; i < rounds; ++i) {
     const p = points[(i * 7) % points.length];
     await setDevice(page, 'right', empty, q);
@@ -79,10 +81,12 @@ async function highlightLatency(page, points, rounds) {
       c.position.set(tip[0], tip[1], tip[2]);
       return t;
     }, tip);
-    const shown = await waitFor(page, `the highlight on ${p.id}`, (id) => window.c3dXR.shown.highlight === id && window.c3dXR.shown, [p.id], 120000);
-    out.push(shown.at - t0);
+    const seen = await waitFor(page, `the highlight on ${p.id}`, (id) => window.c3dXR.shown.highlight === id && window.c3dXR.arrived.highlight === id
+      && { shown: window.c3dXR.shown.at, arrived: window.c3dXR.arrived.at }, [p.id], 120000);
+    out.push(seen.shown - t0);
+    echo.push(seen.arrived - t0);
   }
-  return quantiles(out);
+  return { shown: quantiles(out), echo: quantiles(echo) };
 }
 
 checkPrerequisites();
@@ -114,5 +118,7 @@ for (const [label, r] of Object.entries(results)) {
   if (!r?.frames) continue;
   const f = r.frames;
   console.log(`${label}: ${f.frames} frames, cost mean ${ms(f.cost.mean)} p50 ${ms(f.cost.p50)} p95 ${ms(f.cost.p95)} max ${ms(f.cost.max)} ms; interval mean ${ms(f.interval.mean)} p95 ${ms(f.interval.p95)} ms`);
-  if (r.latency) console.log(`${label}: pose -> highlight shown over ${r.latency.n} rounds: mean ${ms(r.latency.mean)} p50 ${ms(r.latency.p50)} p95 ${ms(r.latency.p95)} max ${ms(r.latency.max)} ms`);
+  for (const [what, l] of Object.entries(r.latency ?? {})) {
+    console.log(`${label}: pose -> highlight ${what === 'echo' ? 'message arrived' : 'shown'} over ${l.n} rounds: mean ${ms(l.mean)} p50 ${ms(l.p50)} p95 ${ms(l.p95)} max ${ms(l.max)} ms`);
+  }
 }

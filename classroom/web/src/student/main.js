@@ -142,6 +142,8 @@ function installXrTestHook(device, xr) {
     },
     /** The own highlight the last frames showed, and when (performance.now(), ms) the first of them was rendered. */
     get shown() { return { ...xr.shown }; },
+    /** The own highlight in the server's last messages, and when (performance.now(), ms) the message changing it arrived. */
+    get arrived() { return { ...xr.arrived }; },
     /**
      * Where this page draws user `index`'s pen tip and head, in the scene's frame (the XR reference
      * space while in a session): {pen, head}, each [x, y, z] or null when not shown.

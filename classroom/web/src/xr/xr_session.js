@@ -55,6 +55,13 @@ export class XrSession {
     this.frames = 0;
     this.stats = new FrameStats();
     this.shown = { highlight: null, at: 0, frame: 0 };
+    this.arrived = { highlight: null, at: 0 };   // when the server's message changing it arrived
+    view.onChange((what) => {
+      if (what !== 'users') return;
+      const own = view.users.get(this.ownUser());
+      const highlight = own ? U.highlightOf(own) : null;
+      if (highlight !== this.arrived.highlight) this.arrived = { highlight, at: performance.now() };
+    });
   }
 
   setHand(hand) {
