@@ -12,6 +12,8 @@
 #include "c3d/ar_runtime/window_button_recovery.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/journal_recorder.h"
+#include "c3d/core/journal/journal_verify.h"
+#include "c3d/core/journal/recording_provenance.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/state_hash.h"
 
@@ -77,6 +79,26 @@ OldSession read_old_session(const journal::JournalReader& reader, const std::str
   return old;
 }
 
+/// With a class key: the old journal must be signed under it and intact, or
+/// re-signing it would vouch for what a student may have written.
+void check_signed_under(const std::string& path, const std::string& key) {
+  std::optional<journal::VerifyReport> report;
+  try {
+    const journal::SqliteJournalReader reader(path);
+    journal::VerifyOptions vo;
+    vo.key = key;
+    report = journal::verify_journal(reader, vo);
+  } catch (const std::exception& e) {
+    throw ArError(path + ": " + e.what());
+  }
+  if (!report->keyed)
+    throw ArError(path + ": not signed (its chain is plain SHA-256); a signed re-track needs a session signed with the "
+                  "class key");
+  if (!report->intact)
+    throw ArError(path + ": does not verify under the class key (" + report->message +
+                  "); a signed re-track needs a session signed with that key");
+}
+
 }  // namespace
 
 TrackerOptions retrack_tracker_options(const journal::SessionHeader& old_header, const RetrackOptions& options,
@@ -117,6 +139,7 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
   } catch (const std::exception& e) {
     throw ArError(old_path + ": " + e.what());
   }
+  if (options.key) check_signed_under(old_path, *options.key);
   const OldSession old = read_old_session(*reader, old_path, options);
   const TrackerOptions tracker_options = retrack_tracker_options(old.header, options, old_path);
   const Rig rig = options.rig ? *options.rig : old.rig;
@@ -152,10 +175,24 @@ RunSummary retrack_journal(const std::string& old_path, const std::string& new_p
   from["static_camera"] = tracker_options.static_camera;
   from["filter"] = tracker_options.filter;
   header.fields[kRetrackHeaderKey] = from;
+  // Where, when and for whom the session was recorded stays the old
+  // header's; the recorder of these records is this program.
+  std::optional<journal::RecordingProvenance> provenance;
+  try {
+    provenance = journal::RecordingProvenance::from_header(old.header);
+  } catch (const std::exception& e) {
+    throw ArError(old_path + " header: " + e.what());
+  }
+  if (provenance) {
+    provenance->recorder = journal::recorder_name("c3d-ar retrack");
+    provenance->to_header(header);
+  }
 
   journal::RecorderOptions ro;
   ro.samples_when_full = journal::FullPolicy::Block;  // not live: lose nothing, the same journal every time
-  journal::Recorder recorder(std::make_unique<journal::SqliteJournalWriter>(new_path), header, ro);
+  journal::SqliteJournalOptions store;
+  store.key = options.key;
+  journal::Recorder recorder(std::make_unique<journal::SqliteJournalWriter>(new_path, store), header, ro);
   RigTracker tracker(rig, old.camera, tracker_options);
   ArSessionOptions session_options = options.session;
   session_options.given = old.given;  // the exercise's objects again, as the first commands

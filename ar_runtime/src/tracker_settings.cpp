@@ -89,6 +89,10 @@ void read_motion_filter(const Fields& f, MotionModelParams& p) {
     g.number("still_rotation_q", p.still_rotation_q, 0, false, kLarge);
     g.number("moving_position_q", p.moving_position_q, 0, false, kLarge);
     g.number("moving_rotation_q", p.moving_rotation_q, 0, false, kLarge);
+    // A header from before the steady model: recorded without it.
+    p.steady_position_q = p.steady_rotation_q = 0;
+    g.number("steady_position_q", p.steady_position_q, 0, true, kLarge);
+    g.number("steady_rotation_q", p.steady_rotation_q, 0, true, kLarge);
     g.number("mean_mode_time", p.mean_mode_time, 0, false, kLarge);
     g.number("initial_speed", p.initial_speed, 0, false, kLarge);
     g.number("initial_angular_speed", p.initial_angular_speed, 0, false, kLarge);
@@ -108,6 +112,7 @@ nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& o) {
   const MotionModelParams& m = o.motion_filter;
   j["motion_filter"] = {{"still_position_q", m.still_position_q},   {"still_rotation_q", m.still_rotation_q},
                         {"moving_position_q", m.moving_position_q}, {"moving_rotation_q", m.moving_rotation_q},
+                        {"steady_position_q", m.steady_position_q}, {"steady_rotation_q", m.steady_rotation_q},
                         {"mean_mode_time", m.mean_mode_time},       {"initial_speed", m.initial_speed},
                         {"initial_angular_speed", m.initial_angular_speed}};
   j["corner_noise_frames"] = o.corner_noise_frames;

@@ -4,12 +4,13 @@
 #include "ar_commands.h"
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/retrack.h"
+#include "c3d/core/journal/key_file.h"
 
 namespace c3d::ar::tools {
 namespace {
 
 struct RetrackArgs {
-  std::string old_journal, out, rig, calib;
+  std::string old_journal, out, rig, calib, key_file;
   bool static_camera = false, moving_camera = false, filter = false, no_filter = false, current_tracker = false;
 };
 
@@ -22,6 +23,8 @@ int retrack(const RetrackArgs& a) {
     o.current_settings = a.current_tracker;
     if (a.static_camera || a.moving_camera) o.static_camera = a.static_camera;
     if (a.filter || a.no_filter) o.filter = a.filter;
+    // A missing key file is an error, never a new key (as for run --key-file).
+    if (!a.key_file.empty()) o.key = journal::read_key_file(a.key_file);
     Construction construction;
     print_summary(std::cout, retrack_journal(a.old_journal, a.out, o, construction));
     return 0;
@@ -47,6 +50,9 @@ void add_retrack_command(CLI::App& app) {
   cmd->add_flag("--filter", a->filter, "Smoothing by the filter the settings name (the old header's, One Euro for a header without one; --current-tracker: the motion model)")->excludes(unfiltered);
   cmd->add_flag("--current-tracker", a->current_tracker,
                 "This runtime's tracker settings instead of the old header's (its camera mode and filter switch kept)");
+  cmd->add_option("--key-file", a->key_file,
+                  "Sign the new journal with the class key in this file (the old one must be signed with it)")
+      ->check(CLI::ExistingFile);
   cmd->callback([a] { set_exit_code(retrack(*a)); });
 }
 

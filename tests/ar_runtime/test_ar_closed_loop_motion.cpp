@@ -19,6 +19,14 @@ using test::pooled_jitter_mm;
 
 Rig closed_loop_rig() { return read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json"); }
 
+/// Where `device` (the camera device too, in the journal's HMD convention) is at t.
+Eigen::Isometry3d truth_of(const Rig& rig, const test::MotionScript& script, const std::string& device, double t) {
+  if (device != rig.camera_device) return script.poses(t).at(device);
+  Eigen::Isometry3d hmd = script.world_from_camera(t);
+  hmd.linear() = hmd.linear() * Eigen::Vector3d(1, -1, -1).asDiagonal();
+  return hmd;
+}
+
 /// The journaled errors of `device` in `phase` when the same detections are
 /// tracked again with `options` (a re-track: no images).
 std::vector<double> retracked_errors(const Rig& rig, const CameraModel& camera, const TrackerOptions& options,
@@ -36,7 +44,7 @@ std::vector<double> retracked_errors(const Rig& rig, const CameraModel& camera, 
   std::vector<double> out;
   for (const auto& s : test::samples_of(records))
     if (s.device == device && script.phase(s.t) == phase)
-      out.push_back(1000 * (s.pos - script.poses(s.t).at(device).translation()).norm());
+      out.push_back(1000 * (s.pos - truth_of(rig, script, device, s.t).translation()).norm());
   return out;
 }
 
@@ -91,24 +99,37 @@ TEST(ArClosedLoopMotion, JournaledPosesKeepUpWithMotionAndCalmTheRests) {
 TEST(ArClosedLoopMotion, AHeadCameraThatKeepsMovingIsFollowedWithoutLag) {
   // The camera on the head: it sways by 1-2 cm with the pen and the PIP's
   // motion and rests with them; every device's world pose goes through its
-  // raw pose, and the journaled hmd0 must keep up as the devices do.
+  // raw pose, and the journaled hmd0 must keep up as the devices do. Two
+  // seeds of the webcam's noise.
   const Rig rig = closed_loop_rig();
   const test::MotionScript script({{MotionPhase::Rest, 0.0, 0.9}, {MotionPhase::Sine, 0.9, 1.6}, {MotionPhase::Rest, 2.5, 0.8}},
                                   true, std::nullopt);
-  test::MotionFilm film(rig, script);
-  RigTracker tracker(rig, film.camera(), TrackerOptions{});
-  const auto r = test::run_motion_loop(rig, script, film, tracker, 30, std::nullopt);
-  test::print_motion_loop("head loop", r);
-  for (const std::string device : {rig.camera_device, std::string("pen0"), std::string("pip0")}) {
-    const auto& sine = r.errors.at(device).at("sine");
-    ASSERT_GT(sine.journaled_mm.size(), 30u) << device;
-    // Not for the camera: its median goal is not met (measured 1.48 mm
-    // journaled against 0.52 raw). The head sways by under 2 mm a frame,
-    // about its pose's own sigma from a board 0.8 m away (0.4-1.4 mm), so the
-    // rest model keeps part of the weight and the estimate trails (docs/ar.md).
-    if (device != rig.camera_device) EXPECT_LE(median_of(sine.journaled_mm), 1.2 * median_of(sine.raw_mm)) << device;
-    EXPECT_LE(p95(sine.journaled_mm), 1.2 * p95(sine.raw_mm)) << device;
-    EXPECT_LE(pooled_jitter_mm(r.rest_journaled.at(device)), 0.5 * pooled_jitter_mm(r.rest_raw.at(device))) << device;
+  for (const uint64_t seed : {1, 2}) {
+    test::MotionLoopOptions film_options;
+    film_options.effects.seed = seed;
+    test::MotionFilm film(rig, script, film_options);
+    RigTracker tracker(rig, film.camera(), TrackerOptions{});
+    const auto r = test::run_motion_loop(rig, script, film, tracker, 30, std::nullopt);
+    test::print_motion_loop(("head loop seed " + std::to_string(seed)).c_str(), r);
+    for (const std::string& device : {rig.camera_device, std::string("pen0"), std::string("pip0")}) {
+      const auto& sine = r.errors.at(device).at("sine");
+      ASSERT_GT(sine.journaled_mm.size(), 30u) << device;
+      EXPECT_LE(median_of(sine.journaled_mm), 1.2 * median_of(sine.raw_mm)) << device << " seed " << seed;
+      EXPECT_LE(p95(sine.journaled_mm), 1.2 * p95(sine.raw_mm)) << device << " seed " << seed;
+      EXPECT_LE(pooled_jitter_mm(r.rest_journaled.at(device)), 0.5 * pooled_jitter_mm(r.rest_raw.at(device)))
+          << device << " seed " << seed;
+    }
+    // Without the steady model (the filter as first recorded) the head's
+    // sway, about one sigma of its pose a frame, fits neither the rest nor
+    // the manoeuvring model, and the rest model's share trails it.
+    TrackerOptions two_models;
+    two_models.motion_filter.steady_position_q = two_models.motion_filter.steady_rotation_q = 0;
+    const auto trailing =
+        retracked_errors(rig, film.camera(), two_models, script, r.journaled, rig.camera_device, MotionPhase::Sine);
+    const auto& head = r.errors.at(rig.camera_device).at("sine");
+    std::printf("head loop seed %d hmd0 sine, two models: journaled median %.3f p95 %.3f mm\n", static_cast<int>(seed),
+                median_of(trailing), p95(trailing));
+    EXPECT_GT(median_of(trailing), 1.5 * median_of(head.journaled_mm)) << "seed " << seed;
   }
 }
 

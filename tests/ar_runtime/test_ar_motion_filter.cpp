@@ -73,12 +73,13 @@ TEST(ArMotionFilter, ConstantVelocityIsFollowedWithoutLag) {
 
 /// RMS errors (metres) of the raw and filtered positions over noisy
 /// measurements of a path, after the first second.
-std::pair<double, double> noisy_errors(const std::function<Eigen::Vector3d(double)>& path, double sigma_xy, double sigma_z) {
-  std::mt19937 rng(11);
+std::pair<double, double> noisy_errors(const std::function<Eigen::Vector3d(double)>& path, double sigma_xy, double sigma_z,
+                                       const MotionModelParams& params = {}, unsigned seed = 11) {
+  std::mt19937 rng(seed);
   std::normal_distribution<double> n(0, 1);
   Matrix6d C = diagonal_covariance(sigma_xy, 1e-3);
   C(2, 2) = sigma_z * sigma_z;
-  MotionModelFilter f;
+  MotionModelFilter f(params);
   double raw = 0, filtered = 0;
   int count = 0;
   for (int i = 0; i < 300; ++i) {
@@ -107,6 +108,24 @@ TEST(ArMotionFilter, InMotionIsAsCloseToTheTruthAsTheMeasurements) {
       },
       1e-4, 5e-4);
   EXPECT_LT(filtered, 1.05 * raw) << raw << " " << filtered;
+}
+
+TEST(ArMotionFilter, ASlowSwayOfAboutOneSigmaAFrameIsFollowedWithoutLag) {
+  // A head 0.8 m from the board: its position sigma about 1 mm, its sway
+  // 2 cm at 0.4 Hz (up to 5 cm/s: 1.7 mm a frame). Such a motion fits
+  // neither the rest model nor the manoeuvring one; the steady model follows
+  // it, and the two-model filter (no steady model) trails it.
+  const auto sway = [](double t) {
+    return Eigen::Vector3d(0.02 * std::sin(2 * M_PI * 0.4 * t), 0.015 * std::sin(2 * M_PI * 0.3 * t), 0.8);
+  };
+  MotionModelParams two_models;
+  two_models.steady_position_q = two_models.steady_rotation_q = 0;
+  for (const unsigned seed : {11u, 12u, 13u}) {
+    const auto [raw, filtered] = noisy_errors(sway, 1e-3, 1e-3, {}, seed);
+    const auto [raw2, trailing] = noisy_errors(sway, 1e-3, 1e-3, two_models, seed);
+    EXPECT_LT(filtered, raw) << "seed " << seed << ": " << raw << " " << filtered;
+    EXPECT_GT(trailing, 1.2 * filtered) << "seed " << seed << ": " << trailing << " " << filtered;
+  }
 }
 
 TEST(ArMotionFilter, RepeatedTimeReturnsThePreviousEstimate) {

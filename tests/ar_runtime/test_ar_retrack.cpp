@@ -24,6 +24,7 @@
 #include "c3d/core/interaction/interaction_layer.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/journal_recorder.h"
+#include "c3d/core/journal/recording_provenance.h"
 #include "c3d/core/journal/session_jsonl.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/state_hash.h"
@@ -201,6 +202,52 @@ TEST(ArRetrack, ARigWithThePenTipOneCentimetreFurtherOutMovesTheClickedPointByIt
   EXPECT_NEAR(moved.z(), 0.0, 0.001);
   EXPECT_EQ(b.header["rig"]["devices"]["pen0"]["tags"][0]["center"][0], -0.08);
   EXPECT_EQ(b.header["retrack"]["from_final_hash"], *a.commands.back().hash);
+}
+
+TEST(ArRetrack, WithTheClassKeyTheReTrackIsSignedAndOnlyASessionSignedWithItIsReSigned) {
+  TempDir dir;
+  const std::string key = dir / "class.key", other = dir / "other.key";
+  std::ofstream(key) << "5d41402abc4b2a76b9719d911017c592aaf8d1e2b1a0c3d4e5f60718293a4b5c\n";
+  std::ofstream(other) << "00112233445566778899aabbccddeeff00112233445566778899aabbccddeeff\n";
+  Script().write_frames(dir / "frames");
+  auto record = [&](const std::string& name, const std::string& extra) {
+    const ToolRun r = run(kTool + " run --images " + (dir / "frames") + " --calib " + kCam + " --rig " + kRig +
+                          " --place room-7 --start-time 2026-12-18T10:00:00Z --record " + (dir / name) + extra);
+    EXPECT_EQ(r.code, 0) << r.out;
+    return dir / name;
+  };
+  const std::string old = record("old.sqlite", " --key-file " + key);
+  const ToolRun r = run(kTool + " retrack " + old + " -o " + (dir / "new.sqlite") + " --key-file " + key);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const journal::SqliteJournalReader reader(dir / "new.sqlite");
+  EXPECT_EQ(reader.digest_algorithm(), "hmac-sha-256");
+  const auto provenance = journal::RecordingProvenance::from_header(reader.header());
+  ASSERT_TRUE(provenance);
+  EXPECT_EQ(provenance->recorder, journal::recorder_name("c3d-ar retrack"));
+  EXPECT_EQ(provenance->place, "room-7");  // where and when the session was made
+  EXPECT_EQ(provenance->start_time, "2026-12-18T10:00:00Z");
+  EXPECT_EQ(run(std::string(C3D_BINARY) + " journal verify " + (dir / "new.sqlite") + " --key-file " + key).code, 0);
+  EXPECT_NE(run(std::string(C3D_BINARY) + " journal verify " + (dir / "new.sqlite") + " --key-file " + other).code, 0);
+  // Signed or not, the re-track's records are the same.
+  ASSERT_EQ(run(kTool + " retrack " + old + " -o " + (dir / "plain.sqlite")).code, 0);
+  EXPECT_EQ(exported(dir / "new.sqlite").records, exported(dir / "plain.sqlite").records);
+  EXPECT_EQ(journal::SqliteJournalReader(dir / "plain.sqlite").digest_algorithm(), "sha-256");
+
+  // An unsigned session, or one signed with another key, is not re-signed.
+  const std::string unsigned_old = record("unsigned.sqlite", "");
+  const ToolRun refused = run(kTool + " retrack " + unsigned_old + " -o " + (dir / "x.sqlite") + " --key-file " + key);
+  EXPECT_EQ(refused.code, 1) << refused.out;
+  EXPECT_NE(refused.out.find("unsigned.sqlite: not signed"), std::string::npos) << refused.out;
+  const std::string foreign = record("foreign.sqlite", " --key-file " + other);
+  const ToolRun wrong = run(kTool + " retrack " + foreign + " -o " + (dir / "x.sqlite") + " --key-file " + key);
+  EXPECT_EQ(wrong.code, 1) << wrong.out;
+  EXPECT_NE(wrong.out.find("foreign.sqlite: does not verify under the class key"), std::string::npos) << wrong.out;
+  // A missing key file is an error, never a new key.
+  const ToolRun missing = run(kTool + " retrack " + old + " -o " + (dir / "x.sqlite") + " --key-file " + (dir / "no.key"));
+  EXPECT_NE(missing.code, 0);
+  EXPECT_NE(missing.out.find("no.key"), std::string::npos) << missing.out;
+  EXPECT_FALSE(fs::exists(dir / "no.key"));
+  EXPECT_FALSE(fs::exists(dir / "x.sqlite"));
 }
 
 TEST(ArRetrack, ReTrackingAReTrackGivesTheSameRecords) {

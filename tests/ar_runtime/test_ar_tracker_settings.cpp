@@ -83,6 +83,22 @@ TEST(ArTrackerSettings, TodaysDefaultsAreTheMotionModelWithTheSearch) {
   EXPECT_EQ(tracker_settings_to_json(TrackerOptions{})["filter_model"], "motion_model");
 }
 
+TEST(ArTrackerSettings, AMotionFilterRecordedWithoutTheSteadyModelReadsWithout) {
+  // Today's settings carry the steady model's noise; a header written before
+  // it (the two-model filter) lacks the keys and is re-tracked as it was.
+  const auto today = tracker_settings_to_json(TrackerOptions{});
+  EXPECT_EQ(tracker_settings_from_json(today, "h").motion_filter.steady_position_q,
+            TrackerOptions{}.motion_filter.steady_position_q);
+  EXPECT_GT(TrackerOptions{}.motion_filter.steady_position_q, 0);
+  auto before = today;
+  before["motion_filter"].erase("steady_position_q");
+  before["motion_filter"].erase("steady_rotation_q");
+  const TrackerOptions r = tracker_settings_from_json(before, "h");
+  EXPECT_EQ(r.motion_filter.steady_position_q, 0);
+  EXPECT_EQ(r.motion_filter.steady_rotation_q, 0);
+  EXPECT_EQ(r.motion_filter.moving_position_q, TrackerOptions{}.motion_filter.moving_position_q);
+}
+
 TEST(ArTrackerSettings, UnboundedLimitsAreWrittenAndReadAsNull) {
   TrackerOptions o;
   o.pose.outlier_tag_rms_px = std::numeric_limits<double>::infinity();
@@ -113,6 +129,7 @@ TEST(ArTrackerSettings, AWrongValueIsAnErrorNamingItsKey) {
       {R"({"filter_model": "kalman"})", "h.filter_model: must be \"one_euro\" or \"motion_model\""},
       {R"({"motion_filter": {"moving_position_q": 0}})", "h.motion_filter.moving_position_q: must be more than 0"},
       {R"({"motion_filter": {"mean_mode_time": "long"}})", "h.motion_filter.mean_mode_time: must be a number"},
+      {R"({"motion_filter": {"steady_position_q": -1}})", "h.motion_filter.steady_position_q: must be at least 0"},
       {R"({"corner_noise_frames": 0.5})", "h.corner_noise_frames: must be at least 1"},
       {R"({"search_missed": "yes"})", "h.search_missed: must be true or false"},
   };

@@ -210,6 +210,13 @@ BENCHMARK(BM_TrackerOverRawPaired)->Args({640, 480, 1})->Args({640, 480, 0})->Ar
 BENCHMARK(BM_DetectorWrapper)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackDetections)->Args({640, 480, 1, 1})->Args({640, 480, 0, 1})->Args({640, 480, 1, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_RigPoses)->Args({640, 480, 1})->Args({640, 480, 0})->Unit(benchmark::kMicrosecond)->UseRealTime();
+// Fixed work, for timing whole processes against each other (docs/benchmarks.md:
+// raw detection and the tracker on the same 32 frames, 100 times over; one
+// frame for the set-up's cost, which both share).
+constexpr int kFixedFrames = 100 * kFrames;
+BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Iterations(kFixedFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackerFrame)->Args({640, 480})->Args({1280, 720})->Iterations(kFixedFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RawApriltagDetect)->Args({640, 480})->Args({1280, 720})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Argument: the overlay's MSAA samples (1, the runtime's default, or 4).
 BENCHMARK(BM_EndToEnd640)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 

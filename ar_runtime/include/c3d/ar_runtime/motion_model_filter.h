@@ -1,12 +1,19 @@
 #pragma once
 // Smoothing a rig's pose without lag: interacting-multiple-model (IMM)
-// Kalman filters of two models, one for a device at rest (it stays where it
-// is: strong smoothing) and one for a hand moving it (constant velocity with
-// a hand's accelerations: hardly any smoothing, no lag), on the position and,
-// separately, on the rotation (a pen may turn without moving, or move
-// without turning). Each frame the two models' likelihoods of the measured
-// pose say which one holds, so a still pen gets the first and a stroke the
-// second within a frame or two. The rotation is estimated on the manifold: a rotation vector
+// Kalman filters of three models, on the position and, separately, on the
+// rotation (a pen may turn without moving, or move without turning):
+// - at rest: the value stays where it is (strong smoothing);
+// - steady motion: constant velocity with a slow hand's or a swaying head's
+//   accelerations (smooths a slow motion without trailing it);
+// - manoeuvring: constant velocity with a writing hand's accelerations
+//   (hardly any smoothing, no lag in a stroke or its reversal).
+// Each frame the models' likelihoods of the measured pose say which one
+// holds, so a still pen gets the first, a swaying head the second and a
+// stroke the third within a frame or two. Without the steady model (as the
+// filter was first recorded) a motion of about one measurement sigma per
+// frame fitted neither of the other two, and the rest model, whose
+// prediction is the sharpest, kept part of the weight and trailed it.
+// The rotation is estimated on the manifold: a rotation vector
 // relative to a reference rotation that is moved onto the estimate every
 // frame (an error state), and an angular velocity in the world frame.
 //
@@ -30,7 +37,7 @@ struct MotionModelParams {
   /// drift makes the rest model fail and the moving one take over).
   double still_position_q = 1e-8;
   double still_rotation_q = 3e-8;
-  /// The moving model: constant velocity with white acceleration of this
+  /// The manoeuvring model: constant velocity with white acceleration of this
   /// spectral density, position in m^2/s^3, rotation in rad^2/s^3. A hand
   /// that writes reverses a 0.25 m/s stroke within some 50 ms (10 m/s^2; a
   /// twist at 5 rad/s within 0.1 s: 50 rad/s^2), q = a^2 * (1/30 s).
@@ -43,25 +50,40 @@ struct MotionModelParams {
   /// deviation): a hand's range, so the first frames follow a moving device.
   double initial_speed = 1.0;
   double initial_angular_speed = 3.0;
+  /// The steady model: constant velocity with white acceleration of this
+  /// spectral density (m^2/s^3, rad^2/s^3); 0: no steady model (the filter
+  /// as sessions recorded before it had). A hand tracing a 4 cm curve at
+  /// 0.8 Hz accelerates at 1 m/s^2 (a head swaying by 2 cm at 0.5 Hz at
+  /// 0.2 m/s^2), turning a pen by 10 degrees at 0.7 Hz at 3 rad/s^2:
+  /// q = a^2 * (1/30 s). (Half that acceleration, tried first, trailed the
+  /// pen's 0.8 m/s^2 curves by 1.5 sigma.)
+  double steady_position_q = 1.0 / 30;
+  double steady_rotation_q = 9.0 / 30;
 };
 
-/// Two models of one 3-vector (a position, or a rotation vector), at rest
-/// and moving at constant velocity, and their probabilities: one step of the
-/// IMM is predict, then update. The building block of MotionModelFilter,
-/// public for its tests.
+/// Three models of one 3-vector (a position, or a rotation vector): at rest,
+/// in steady motion and manoeuvring (both at constant velocity, with small
+/// and large accelerations), and their probabilities: one step of the IMM is
+/// predict, then update. The building block of MotionModelFilter, public for
+/// its tests.
 struct RestOrMotionModels {
+  static constexpr int kModels = 3;  // 0 at rest, 1 steady motion, 2 manoeuvring
   using State = Eigen::Matrix<double, 6, 1>;  // value, rate
   using Covariance = Eigen::Matrix<double, 6, 6>;
-  State x[2] = {State::Zero(), State::Zero()};
-  Covariance P[2] = {Covariance::Zero(), Covariance::Zero()};
-  double mu[2] = {0.5, 0.5};            // model 0 at rest, model 1 moving
-  double predicted_mu[2] = {0.5, 0.5};  // after the mixing, before the update
+  State x[kModels] = {State::Zero(), State::Zero(), State::Zero()};
+  Covariance P[kModels] = {Covariance::Zero(), Covariance::Zero(), Covariance::Zero()};
+  double mu[kModels] = {0.5, 0, 0.5};
+  double predicted_mu[kModels] = {0.5, 0, 0.5};  // after the mixing, before the update
+  /// Whether the steady model takes part (its probability stays 0 if not).
+  bool steady = true;
 
-  /// Both models at z with that covariance, their rates unknown to `speed` (one sigma).
+  /// The models at z with that covariance, their rates unknown to `speed`
+  /// (one sigma), equally likely.
   void start(const Eigen::Vector3d& z, const Eigen::Matrix3d& covariance, double speed);
   /// Mixes the models, then moves each over dt with its process noise q[j]
-  /// (q[0] the rest model's random walk, q[1] the moving model's acceleration).
-  void predict(double dt, const double q[2], double p_switch);
+  /// (q[0] the rest model's random walk, q[1] and q[2] the moving models'
+  /// accelerations). A model leaves for each other one with p_switch / (number of others).
+  void predict(double dt, const double q[kModels], double p_switch);
   /// Corrects each model by a measurement z of covariance R and weighs them by their likelihoods.
   void update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R);
   /// Subtracts d from both models' values (a change of reference).
@@ -82,9 +104,9 @@ class MotionModelFilter {
   /// The estimate carried forward to time t at its velocities (for a frame
   /// shown later than it was taken, or a device missed for a frame).
   std::optional<Eigen::Isometry3d> predict(double t) const;
-  /// The probabilities that the device moves and that it turns.
-  double moving_probability() const { return primed_ ? position_.mu[1] : 0.0; }
-  double turning_probability() const { return primed_ ? rotation_.mu[1] : 0.0; }
+  /// The probabilities that the device moves and that it turns (either moving model).
+  double moving_probability() const { return primed_ ? position_.mu[1] + position_.mu[2] : 0.0; }
+  double turning_probability() const { return primed_ ? rotation_.mu[1] + rotation_.mu[2] : 0.0; }
   void reset() { primed_ = false; }
   bool primed() const { return primed_; }
 

@@ -31,6 +31,12 @@ struct RetrackOptions {
   /// Set on top of those: a table camera, the One Euro filters on or off.
   std::optional<bool> static_camera, filter;
   ArSessionOptions session;
+  /// The class key: the new journal's chain is HMAC-SHA256 under it (signed,
+  /// as `c3d-ar run --key-file` signs). The old journal must then be signed
+  /// under the same key and verify intact: a re-track never signs what the
+  /// key did not. Its provenance (place, start time, student) is carried
+  /// over with this program as the recorder.
+  std::optional<std::string> key;
 };
 
 /// The tracker settings a re-track uses: options.tracker, else the old
@@ -51,7 +57,8 @@ inline constexpr const char* kRetrackHeaderKey = "retrack";
 /// Re-tracks `old_path` into the new journal `new_path` (never overwritten),
 /// building the construction in `construction`. Throws ArError naming the
 /// file (and the record index) for a missing file, a journal not written by
-/// c3d-ar or without ar_frame records, a malformed record, an existing output.
+/// c3d-ar or without ar_frame records, a malformed record, an existing output,
+/// and (with options.key) an old journal not signed intact under that key.
 /// Everything is checked before the new journal is created.
 RunSummary retrack_journal(const std::string& old_path, const std::string& new_path, const RetrackOptions& options,
                            Construction& construction);

@@ -15,7 +15,7 @@ namespace c3d::ar {
 /// "d_cutoff"}, "rotation_filter": {...}, "lost_after_frames", "filter_model"
 /// ("motion_model" or "one_euro"), "motion_filter": {"still_position_q",
 /// "still_rotation_q", "moving_position_q", "moving_rotation_q",
-/// "mean_mode_time", "initial_speed", "initial_angular_speed"},
+/// "steady_position_q", "steady_rotation_q", "mean_mode_time", "initial_speed", "initial_angular_speed"},
 /// "corner_noise_frames", "search_missed", "pose":
 /// {"max_rms_px", "refine", "border_margin_px", "outlier_tag_rms_px",
 /// "candidate_tags", "use_prior"}, "detector": {"family", "quad_decimate",
@@ -27,7 +27,8 @@ nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& options);
 /// The settings of a header's "tracker"; a key left out keeps its default
 /// (journals may come from older runtimes; but a header without
 /// "filter_model" or "search_missed" was tracked with One Euro filters and
-/// no search, and reads so), and a key this runtime does not
+/// no search, and reads so, and a "motion_filter" without "steady_position_q"
+/// and "steady_rotation_q" had no steady model: they read as 0), and a key this runtime does not
 /// know is ignored (they may come from newer ones). Throws ArError naming
 /// `where` and the key for a wrong type or a value out of its range (a cutoff
 /// that is not positive, lost_after_frames < 1 or > 1e6, max_hamming > 2, ...).

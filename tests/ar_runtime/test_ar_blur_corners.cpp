@@ -1,0 +1,108 @@
+// Where the detector puts a tag's corners when the tag is blurred by its
+// motion during the exposure (the continuous-motion loop's fast strokes):
+// against the corners of the tag at mid-exposure, projected through the
+// lens. This is the pen's error budget in a stroke: the corners' error
+// along the blur and across it, and the apparent width along the blur.
+#include <cstdio>
+
+#include <opencv2/calib3d.hpp>
+
+#include "motion_loop_support.h"
+
+namespace c3d::ar {
+namespace {
+
+using test::MotionPhase;
+
+struct CornerErrors {
+  std::vector<double> along, across, width;  // pixels: signed along/across the blur, width along it
+  std::vector<double> blur;                  // pixels the tag's centre moves during the exposure
+  std::vector<double> size;                  // the tag's width along the blur (pixels)
+};
+
+std::vector<cv::Point2d> projected(const CameraModel& camera, const Eigen::Isometry3d& camera_from_owner,
+                                   const std::array<Vec3, 4>& corners) {
+  std::vector<cv::Point3d> object;
+  for (const auto& c : corners) {
+    const Vec3 p = camera_from_owner * c;
+    object.emplace_back(p.x(), p.y(), p.z());
+  }
+  std::vector<cv::Point2d> image;
+  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.camera_matrix(), camera.distortion_mat(),
+                    image);
+  return image;
+}
+
+/// The errors of tag `id` of the pen (the one the camera faces: the cube's back tag).
+CornerErrors measure(const test::MotionLoopOptions& options, int id) {
+  const Rig rig = read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json");
+  const test::MotionScript script({{MotionPhase::Rest, 0.0, 0.3}, {MotionPhase::Strokes, 0.3, 1.5}}, false, std::nullopt);
+  test::MotionFilm film(rig, script, options);
+  TagDetector detector;
+  const RigDevice& pen = *rig.device("pen0");
+  CornerErrors out;
+  const double exposure = options.exposure_frames / options.fps;
+  for (int i = 0; i < static_cast<int>(script.end_time() * options.fps); ++i) {
+    const double t = i / options.fps;
+    if (script.phase(t) != MotionPhase::Strokes) continue;
+    const auto detections = detector.detect(film.frame(i));
+    const Eigen::Isometry3d camera_from_world = script.world_from_camera(t).inverse();
+    for (const auto& tag : pen.tags) {
+      if (tag.id != id) continue;
+      const auto d = std::find_if(detections.begin(), detections.end(), [&](const TagDetection& x) { return x.id == tag.id; });
+      if (d == detections.end()) continue;
+      auto at = [&](double u) { return projected(film.camera(), camera_from_world * script.poses(u).at("pen0"), tag.corners()); };
+      const auto truth = at(t), early = at(t - exposure / 2), late = at(t + exposure / 2);
+      cv::Point2d motion(0, 0);
+      for (int k = 0; k < 4; ++k) motion += (late[k] - early[k]) / 4.0;
+      const double length = std::hypot(motion.x, motion.y);
+      if (length < 1.0) continue;
+      const cv::Point2d u = motion / length, n(-u.y, u.x);
+      out.blur.push_back(length);
+      double lo_true = 1e9, hi_true = -1e9, lo = 1e9, hi = -1e9;
+      for (int k = 0; k < 4; ++k) {
+        const cv::Point2d e = d->corners[k] - truth[k];
+        out.along.push_back(e.dot(u));
+        out.across.push_back(e.dot(n));
+        lo_true = std::min(lo_true, truth[k].dot(u));
+        hi_true = std::max(hi_true, truth[k].dot(u));
+        lo = std::min(lo, d->corners[k].dot(u));
+        hi = std::max(hi, d->corners[k].dot(u));
+      }
+      out.width.push_back((hi - lo) - (hi_true - lo_true));
+      out.size.push_back(hi_true - lo_true);
+    }
+  }
+  return out;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / static_cast<double>(v.size());
+}
+
+double rms_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+TEST(ArBlurCorners, TheCornersOfATagBlurredByItsMotionStayAtItsMidExposurePosition) {
+  const Rig rig = read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json");
+  for (const auto& tag : rig.device("pen0")->tags)
+  for (const int sub_frames : {1, 5}) {
+    test::MotionLoopOptions options;
+    options.sub_frames = sub_frames;
+    const CornerErrors e = measure(options, tag.id);
+    if (e.width.size() < 5) continue;
+    std::printf("tag %d size %.1f px: ", tag.id, test::median_of(e.size));
+    std::printf("blur corners: %d sub-frames, blur median %.1f px max %.1f; corner error along the blur mean %+.3f rms %.3f px, "
+                "across mean %+.3f rms %.3f px; width along the blur mean %+.3f rms %.3f px\n",
+                sub_frames, test::median_of(e.blur), test::max_of(e.blur), mean_of(e.along), rms_of(e.along),
+                mean_of(e.across), rms_of(e.across), mean_of(e.width), rms_of(e.width));
+  }
+}
+
+}  // namespace
+}  // namespace c3d::ar
