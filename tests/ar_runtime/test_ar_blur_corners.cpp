@@ -3,7 +3,9 @@
 // against the corners of the tag at mid-exposure, projected through the
 // lens. This is the pen's error budget in a stroke: the corners' error
 // along the blur and across it, and the apparent width along the blur.
+#include <cmath>
 #include <cstdio>
+#include <map>
 
 #include <opencv2/calib3d.hpp>
 
@@ -89,19 +91,33 @@ double rms_of(const std::vector<double>& v) {
 }
 
 TEST(ArBlurCorners, TheCornersOfATagBlurredByItsMotionStayAtItsMidExposurePosition) {
-  const Rig rig = read_rig_file(std::string(C3D_SOURCE_DIR) + "/recordings/ar/closed_loop_rig.json");
-  for (const auto& tag : rig.device("pen0")->tags)
-  for (const int sub_frames : {1, 5}) {
-    test::MotionLoopOptions options;
-    options.sub_frames = sub_frames;
-    const CornerErrors e = measure(options, tag.id);
-    if (e.width.size() < 5) continue;
-    std::printf("tag %d size %.1f px: ", tag.id, test::median_of(e.size));
-    std::printf("blur corners: %d sub-frames, blur median %.1f px max %.1f; corner error along the blur mean %+.3f rms %.3f px, "
-                "across mean %+.3f rms %.3f px; width along the blur mean %+.3f rms %.3f px\n",
-                sub_frames, test::median_of(e.blur), test::max_of(e.blur), mean_of(e.along), rms_of(e.along),
-                mean_of(e.across), rms_of(e.across), mean_of(e.width), rms_of(e.width));
-  }
+  // The back tag of the pen's cube faces the camera (id 14, about 72 px;
+  // the top tag, id 10, is seen at a grazing angle: docs/ar.md).
+  std::map<int, CornerErrors> sharp, blurred;
+  for (const int id : {14})
+    for (const int sub_frames : {1, 5}) {
+      test::MotionLoopOptions options;
+      options.sub_frames = sub_frames;
+      const CornerErrors e = measure(options, id);
+      if (e.width.size() < 5) continue;
+      (sub_frames == 1 ? sharp : blurred)[id] = e;
+      std::printf("blur corners: tag %d (%.0f px), %d sub-frames, blur median %.1f px max %.1f; corner error along the "
+                  "blur mean %+.3f rms %.3f px, across mean %+.3f rms %.3f px; width along the blur mean %+.3f rms %.3f px\n",
+                  id, test::median_of(e.size), sub_frames, test::median_of(e.blur), test::max_of(e.blur),
+                  mean_of(e.along), rms_of(e.along), mean_of(e.across), rms_of(e.across), mean_of(e.width),
+                  rms_of(e.width));
+    }
+  ASSERT_TRUE(blurred.count(14) && sharp.count(14));
+  const CornerErrors& b = blurred.at(14);
+  ASSERT_GT(b.width.size(), 30u);
+  EXPECT_GT(test::median_of(b.blur), 5.0);  // the strokes blur the tag by several pixels
+  // No bias: the edges sit where the tag was at mid-exposure.
+  EXPECT_LT(std::abs(mean_of(b.along)), 0.15);
+  EXPECT_LT(std::abs(mean_of(b.width)), 0.3);
+  EXPECT_LT(rms_of(b.across), 0.1);
+  // But noisier along the motion than without the blur (measured 0.40 against 0.25 px).
+  EXPECT_GT(rms_of(b.along), 1.2 * rms_of(sharp.at(14).along));
+  EXPECT_LT(rms_of(b.along), 0.6);
 }
 
 }  // namespace
