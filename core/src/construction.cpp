@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include <Standard_Failure.hxx>
-
 #include "c3d/core/build_inputs.h"
 #include "c3d/core/errors.h"
+#include "build_evaluation.h"
 #include "command_parser.h"
+#include "ops/driver_trace.h"
 
 namespace c3d {
 
@@ -80,7 +80,9 @@ std::shared_ptr<const Evaluation> Construction::evaluate(const Definition& def,
       out->reason = "its input '" + slot_ids_[in] + "' was deleted";
       return out;
     }
-    if (!s.evaluation->defined()) {
+    // A locus is sampled at other positions of its driver: what it traces
+    // may be undefined at the current one.
+    if (!s.evaluation->defined() && !ops::is_tracing(*def.op)) {
       out->reason = "its input '" + slot_ids_[in] + "' is undefined";
       return out;
     }
@@ -93,25 +95,9 @@ std::shared_ptr<const Evaluation> Construction::evaluate(const Definition& def,
       },
       [this](int slot) { return slot_ids_[slot]; },
       previous && previous->value ? &*previous->value : nullptr);
-  try {
-    Value v = def.op->build(inputs);
-    if (!is_finite(v)) {
-      out->reason = "the result is not finite (the construction degenerates here)";
-      return out;
-    }
-    out->kind = kind_of(v);
-    out->value = std::move(v);
-  } catch (const Undefined& e) {
-    out->reason = e.what();
-  } catch (const InputRejected&) {
-    throw;
-  } catch (const Standard_Failure& e) {
-    out->reason = std::string("OpenCASCADE could not compute it (") +
-                  e.DynamicType()->Name() + (e.GetMessageString()[0] ? ": " : "") +
-                  e.GetMessageString() + ")";
-  } catch (const std::exception& e) {
-    out->reason = std::string("it could not be computed: ") + e.what();
-  }
+  if (ops::is_tracing(*def.op))
+    inputs.set_definitions([this](int slot) { return slots_[slot].definition.get(); });
+  build_evaluation(def, inputs, *out);
   return out;
 }
 
@@ -185,6 +171,7 @@ CommandOutcome Construction::create(const nlohmann::json& command, const Operati
     return ReferenceTarget{it->second, slots_[it->second].evaluation->kind};
   };
   auto def = std::make_shared<Definition>(parse_definition(op, command, lookup));
+  ops::fill_support(*def, [this](int slot) { return slots_.at(slot).definition.get(); });
   int64_t auto_id = auto_id_;
   if (auto it = command.find("id"); it != command.end()) {
     if (!it->is_string()) throw CommandError("field 'id': expected a string");
@@ -395,6 +382,7 @@ Evaluation Construction::preview(const nlohmann::json& command) const {
     return ReferenceTarget{it->second, slots_[it->second].evaluation->kind};
   };
   Definition def = parse_definition(*spec, command, lookup);
+  ops::fill_support(def, [this](int slot) { return slots_.at(slot).definition.get(); });
   try {
     return *evaluate(def, nullptr);
   } catch (const InputRejected& e) {

@@ -690,7 +690,10 @@ void ConstructionSnapshot::materialize(Construction& c, Impl& m, std::size_t eva
     for (std::size_t i = 0; i < def.inputs.size(); ++i) {
       const int s = def.inputs[i];
       saved.emplace_back(s, c.slots_[s]);
-      c.slots_[s] = Construction::Slot{present, m.evaluations[b.inputs[i]]};
+      // A tracing operation (locus) also reads its inputs' definitions: the
+      // live one where there is one.
+      const auto& live = c.slots_[s].definition;
+      c.slots_[s] = Construction::Slot{live ? live : present, m.evaluations[b.inputs[i]]};
     }
     std::shared_ptr<const Evaluation> out;
     try {

@@ -71,6 +71,8 @@ const char* const kBase[] = {
     R"({"op":"point","id":"N20","at":[0,0.4,0]})",
     R"({"op":"point","id":"N21","at":[0.2,0.4,0.05]})",
     R"({"op":"point","id":"N22","at":[0.4,0.4,0]})",
+    R"({"op":"midpoint","id":"Mc","of":["Pc","D"]})",
+    R"({"op":"line","id":"lPD","through":["Pc","D"]})",
 };
 
 const char* const kGrid = R"([["N00","N01","N02"],["N10","N11","N12"],["N20","N21","N22"]])";
@@ -98,6 +100,8 @@ const std::map<std::string, std::string>& cases() {
       {"difference", R"({"op":"difference","id":"X","of":["box","ball"]})"},
       {"intersection", R"({"op":"intersection","id":"X","of":["box","ball"]})"},
       {"midpoint", R"({"op":"midpoint","id":"X","of":["A","B"]})"},
+      {"locus", R"({"op":"locus","id":"X","point":"Mc","driver":"Pc"})"},
+      {"locus_surface", R"({"op":"locus_surface","id":"X","curve":"lPD","driver":"Pc"})"},
       {"symmetry_plane", R"({"op":"symmetry_plane","id":"X","of":["A","B"]})"},
       {"plane_normal_to_line", R"({"op":"plane_normal_to_line","id":"X","line":"lAB","point":"E"})"},
       {"line_normal_to_plane", R"({"op":"line_normal_to_plane","id":"X","plane":"pABC","point":"E"})"},

@@ -63,6 +63,8 @@ const char* const kScene = R"(
 {"op":"point","id":"N20","at":[0,4.4,0]}
 {"op":"point","id":"N21","at":[0.2,4.4,0.05]}
 {"op":"point","id":"N22","at":[0.4,4.4,0]}
+{"op":"midpoint","id":"Mc","of":["Pc","K2"]}
+{"op":"line","id":"lPK","through":["Pc","K3"]}
 )";
 
 const std::vector<std::string> kGrid = {"N00", "N01", "N02", "N10", "N11",
@@ -87,6 +89,7 @@ const std::map<std::string, Case>& cases() {
       {"cone", {{"D", "A", "B"}}},
       {"cuboid", {{"A", "E"}}},
       {"bspline", {{"Q1", "Q2", "Q3", "Q4"}}},
+      {"locus_surface", {{"lPK", "Pc"}}},
       {"interpolate", {{"A", "B", "C"}}},
       {"nurbs_surface", {kGrid}},
       {"interpolate_surface", {kGrid}},
@@ -95,6 +98,7 @@ const std::map<std::string, Case>& cases() {
       {"intersection", {{"box", "ball"}}},
       // Construct
       {"midpoint", {{"A", "B"}}},
+      {"locus", {{"Mc", "Pc"}}},
       {"symmetry_plane", {{"A", "B"}}},
       {"plane_normal_to_line", {{"lAB", "E"}}},
       {"line_normal_to_plane", {{"pABC", "E"}}},

@@ -13,6 +13,7 @@ void register_all(OperationRegistry& r) {
   register_curve_diffgeo_ops(r);
   register_surface_diffgeo_ops(r);
   register_measurement_ops(r);
+  register_locus_ops(r);
 }
 
 }  // namespace c3d::ops

@@ -14,6 +14,7 @@ void register_surface_diffgeo_ops(OperationRegistry& r);
 void register_sweep_ops(OperationRegistry& r);
 void register_intersection_ops(OperationRegistry& r);
 void register_solid_ops(OperationRegistry& r);
+void register_locus_ops(OperationRegistry& r);
 
 /// In menu order; the order is part of the PIP's layout.
 void register_all(OperationRegistry& r);

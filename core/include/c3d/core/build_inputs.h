@@ -12,6 +12,10 @@
 
 namespace c3d {
 
+struct Definition;
+/// The definition of the object in a slot, or null.
+using DefinitionOf = std::function<const Definition*(int slot)>;
+
 class BuildInputs {
  public:
   using Resolver = std::function<const Value*(int slot)>;
@@ -23,6 +27,8 @@ class BuildInputs {
         previous_(previous) {}
 
   const OperationSpec& op() const { return op_; }
+  /// The fields as the command gave them (aligned with op().fields).
+  const std::vector<FieldValue>& fields() const { return fields_; }
   /// Whether the command gives the field (a default does not count).
   bool has(std::string_view field) const;
   /// The field's value: the command's, else the field's default value.
@@ -43,6 +49,16 @@ class BuildInputs {
   const Name* name(std::string_view field) const;  // null if the field holds a reference
   const std::vector<std::vector<double>>& number_grid(std::string_view field) const;
 
+  /// For operations that trace part of the construction (a locus: see
+  /// ops/driver_trace.h): the definition and the current value (null if
+  /// undefined) of any slot they read.
+  void set_definitions(DefinitionOf definition_of) { definition_of_ = std::move(definition_of); }
+  const Definition* definition_of(int slot) const {
+    return definition_of_ ? definition_of_(slot) : nullptr;
+  }
+  const Value* value_of(int slot) const { return resolve_(slot); }
+  std::string id_of(int slot) const { return id_of_(slot); }
+
   /// The object's value before this evaluation, if it had one.
   const Value* previous() const { return previous_; }
 
@@ -58,6 +74,7 @@ class BuildInputs {
   Resolver resolve_;
   IdOf id_of_;
   const Value* previous_;
+  DefinitionOf definition_of_;
 };
 
 }  // namespace c3d

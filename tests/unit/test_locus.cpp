@@ -1,0 +1,239 @@
+// Loci (`locus`, `locus_surface`) against closed forms: the midpoint of a
+// fixed point and a point on a circle traces a circle of half the radius; the
+// centre of curvature of a helix traces a helix; a circle carried along a line
+// sweeps a cylinder. Also: parts where the traced point is undefined, the
+// degenerate trace, dragging, undo/redo, replays and checkpoints.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "c3d/core/construction_snapshot.h"
+#include "c3d/core/errors.h"
+#include "test_helpers.h"
+
+namespace {
+
+using c3d::Vec3;
+using c3d::test::Scene;
+
+// A circle of radius 2 about O in the xy plane, P glued to it, M the
+// midpoint of A and P: M traces the circle of radius 1 about A/2 (O + A)/2.
+const char* const kMidpointCircle = R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"X","at":[2,0,0]}
+{"op":"point","id":"Y","at":[0,2,0]}
+{"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"}
+{"op":"point","id":"A","at":[1,1,0.5]}
+{"op":"point_on","id":"P","object":"k","t":0.3}
+{"op":"midpoint","id":"M","of":["A","P"]}
+{"op":"locus","id":"L","point":"M","driver":"P"}
+)";
+
+// A right-handed helix of radius r = 1 and parameter c = 0.5 about the z
+// axis; its centre of curvature traces the helix of radius c^2/r = 0.25 with
+// the same c: curvature R/(R^2+c^2) = 0.8, torsion c/(R^2+c^2) = 1.6.
+const char* const kHelixCentre = R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"Z","at":[0,0,1]}
+{"op":"line","id":"ax","through":["O","Z"]}
+{"op":"point","id":"S","at":[1,0,0]}
+{"op":"helix","id":"h","axis":"ax","point":"S","parameter":0.5,"angle":720}
+{"op":"point_on","id":"P","object":"h","t":1}
+{"op":"curvature_center","id":"C","curve":"h","point":"P"}
+{"op":"locus","id":"L","point":"C","driver":"P"}
+)";
+
+// Glues a point to the locus at t and reads curvature and torsion there.
+struct LocusProbe {
+  double curvature, torsion;
+  Vec3 point;
+};
+LocusProbe probe(Scene& s, const std::string& locus, double t) {
+  static int n = 0;
+  const std::string p = "probe" + std::to_string(++n);
+  s.c.apply(nlohmann::json{{"op", "point_on"}, {"id", p}, {"object", locus}, {"t", t}});
+  s.apply(R"({"op":"curvature","id":")" + p + R"(k","curve":")" + locus + R"(","point":")" + p + R"("})");
+  s.apply(R"({"op":"torsion","id":")" + p + R"(t","curve":")" + locus + R"(","point":")" + p + R"("})");
+  return {s.value(p + "k"), s.value(p + "t"), s.point(p)};
+}
+
+}  // namespace
+
+TEST(Locus, MidpointOfAFixedPointAndACirclePointTracesACircleOfHalfTheRadius) {
+  Scene s(kMidpointCircle);
+  ASSERT_TRUE(s.defined("L")) << s.reason("L");
+  const Vec3 centre(0.5, 0.5, 0.25);
+  EXPECT_TRUE(s.json("L")["closed"].get<bool>());
+  EXPECT_NEAR(s.num("L", "length"), 2 * M_PI, 1e-9);
+  double worst_r = 0, worst_k = 0, worst_tau = 0;
+  for (int i = 0; i < 24; ++i) {
+    const double t = 2 * M_PI * (i + 0.37) / 24;
+    const LocusProbe q = probe(s, "L", t);
+    worst_r = std::max(worst_r, std::abs((q.point - centre).norm() - 1));
+    EXPECT_NEAR(q.point.z(), 0.25, 1e-9);
+    worst_k = std::max(worst_k, std::abs(q.curvature - 1.0));  // 2 / r, r = 2
+    worst_tau = std::max(worst_tau, std::abs(q.torsion));
+  }
+  EXPECT_LT(worst_r, 1e-9);
+  EXPECT_LT(worst_k, 1e-7);
+  EXPECT_LT(worst_tau, 1e-5);
+  std::printf("midpoint circle: radius error %.3g, curvature error %.3g, torsion %.3g\n", worst_r,
+              worst_k, worst_tau);
+}
+
+TEST(Locus, CentreOfCurvatureOfAHelixTracesAHelixWithKnownCurvatureAndTorsion) {
+  Scene s(kHelixCentre);
+  ASSERT_TRUE(s.defined("L")) << s.reason("L");
+  double worst_pos = 0, worst_k = 0, worst_tau = 0;
+  for (int i = 0; i < 16; ++i) {
+    const double t = 4 * M_PI * (i + 0.5) / 16;
+    const LocusProbe q = probe(s, "L", t);
+    const Vec3 expected(-0.25 * std::cos(t), -0.25 * std::sin(t), 0.5 * t);
+    worst_pos = std::max(worst_pos, (q.point - expected).norm());
+    worst_k = std::max(worst_k, std::abs(q.curvature - 0.8));
+    worst_tau = std::max(worst_tau, std::abs(q.torsion - 1.6));
+  }
+  EXPECT_LT(worst_pos, 1e-7);
+  EXPECT_LT(worst_k, 1e-6);
+  EXPECT_LT(worst_tau, 1e-5);
+  std::printf("helix centre: position error %.3g, curvature error %.3g, torsion error %.3g\n",
+              worst_pos, worst_k, worst_tau);
+}
+
+TEST(Locus, PartsWhereTheTracedPointIsUndefinedAreSeparate) {
+  // The line from O through P meets the sphere about (0, 1.5, 0) of radius
+  // 0.3 only while P is within asin(0.2) of the y axis: near t = pi/2 and
+  // (the same line) near t = 3 pi / 2.
+  Scene s(std::string(kMidpointCircle) + R"(
+{"op":"point_on","id":"P2","object":"k","t":1.5}
+{"op":"point","id":"SC","at":[0,1.5,0]}
+{"op":"sphere","id":"sp","center":"SC","radius":0.3}
+{"op":"line","id":"OP","through":["O","P2"]}
+{"op":"intersect","id":"Q","of":["OP","sp"]}
+{"op":"locus","id":"LQ","point":"Q","driver":"P2"}
+{"op":"locus","id":"LQ1","point":"Q","driver":"P2","index":1}
+)");
+  ASSERT_TRUE(s.defined("LQ")) << s.reason("LQ");
+  ASSERT_TRUE(s.defined("LQ1")) << s.reason("LQ1");
+  const std::string before = s.hash();
+  // Where the line misses the sphere, Q is undefined; the locus stays.
+  s.apply(R"({"op":"move","id":"P2","to":[2,0,0]})");
+  EXPECT_FALSE(s.defined("Q"));
+  EXPECT_TRUE(s.defined("LQ")) << s.reason("LQ");
+  s.apply(R"({"op":"undo"})");
+  EXPECT_EQ(s.hash(), before);
+  const double d = std::asin(0.2), touch = std::sqrt(1.5 * 1.5 - 0.09);
+  // Each part runs between the two tangent points from O.
+  for (const char* id : {"LQ", "LQ1"}) {
+    EXPECT_FALSE(s.json(id)["closed"].get<bool>());
+    for (const char* end : {"start", "end"}) {
+      const Vec3 e = s.vec(id, end);
+      EXPECT_NEAR(e.norm(), touch, 1e-3) << id << " " << end;
+      EXPECT_NEAR(std::abs(std::atan2(e.x(), std::abs(e.y()))), d, 1e-3) << id << " " << end;
+    }
+  }
+}
+
+TEST(Locus, APointThatDoesNotDependOnTheDriverIsRejected) {
+  Scene s(kMidpointCircle);
+  try {
+    s.apply(R"({"op":"locus","id":"bad","point":"A","driver":"P"})");
+    FAIL() << "accepted a locus of a point that does not depend on the driver";
+  } catch (const c3d::CommandError& e) {
+    EXPECT_NE(std::string(e.what()).find("'A' does not depend on 'P'"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(s.c.find("bad"));
+  // A free point cannot run.
+  EXPECT_THROW(s.apply(R"({"op":"locus","id":"bad","point":"M","driver":"A"})"), c3d::CommandError);
+  // A glued point on a line needs a range.
+  Scene line(R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"Z","at":[0,0,1]}
+{"op":"line","id":"g","through":["O","Z"]}
+{"op":"point_on","id":"P","object":"g","t":0}
+{"op":"point","id":"A","at":[1,0,0]}
+{"op":"midpoint","id":"M","of":["A","P"]}
+)");
+  EXPECT_THROW(line.apply(R"({"op":"locus","point":"M","driver":"P"})"), c3d::CommandError);
+  line.apply(R"({"op":"locus","id":"L","point":"M","driver":"P","range":[0,2]})");
+  EXPECT_NEAR(line.num("L", "length"), 1.0, 1e-12);
+  // The support is the kernel's: another list is rejected.
+  EXPECT_THROW(line.apply(R"({"op":"locus","point":"M","driver":"P","range":[0,2],"support":["A"]})"),
+               c3d::CommandError);
+}
+
+TEST(Locus, DraggingAnInputMovesTheLocusAndUndoRedoRestoreIt) {
+  Scene s(kMidpointCircle);
+  const std::string before = s.hash();
+  s.apply(R"({"op":"move","id":"A","to":[-1,0,0],"drag":"d1"})");
+  s.apply(R"({"op":"move","id":"A","to":[-2,0,0],"drag":"d1"})");
+  const std::string after = s.hash();
+  EXPECT_NE(before, after);
+  // The traced circle is now about (-1, 0, 0), radius 1.
+  const c3d::BBox box = c3d::as_curve(s.value_of("L"))->cached_bbox();
+  EXPECT_VEC_NEAR(box.min, Vec3(-2, -1, 0), 1e-6);
+  EXPECT_VEC_NEAR(box.max, Vec3(0, 1, 0), 1e-6);
+  // Dragging the driver leaves the locus where it is.
+  s.apply(R"({"op":"move","id":"P","to":[0,-5,0]})");
+  const c3d::BBox box2 = c3d::as_curve(s.value_of("L"))->cached_bbox();
+  EXPECT_VEC_NEAR(box2.min, box.min, 1e-12);
+  s.apply(R"({"op":"undo"})");
+  EXPECT_EQ(s.hash(), after);
+  s.apply(R"({"op":"undo"})");
+  EXPECT_EQ(s.hash(), before);
+  s.apply(R"({"op":"redo"})");
+  EXPECT_EQ(s.hash(), after);
+}
+
+TEST(Locus, ReplaysAndCheckpointsAreBitExact) {
+  Scene a(kMidpointCircle), b(kMidpointCircle);
+  EXPECT_EQ(a.hash(), b.hash());
+  a.apply(R"({"op":"move","id":"A","to":[0.2,0.1,0.3]})");
+  b.apply(R"({"op":"move","id":"A","to":[0.2,0.1,0.3]})");
+  EXPECT_EQ(a.hash(), b.hash());
+  c3d::Construction r;
+  auto snapshot = c3d::ConstructionSnapshot::restore(r, c3d::ConstructionSnapshot::capture(a.c));
+  EXPECT_EQ(c3d::state_hash(r), a.hash());
+  snapshot.prepare(nlohmann::json::parse(R"({"op":"undo"})"));
+  r.apply(nlohmann::json::parse(R"({"op":"undo"})"));
+  a.apply(R"({"op":"undo"})");
+  EXPECT_EQ(c3d::state_hash(r), a.hash());
+}
+
+TEST(LocusSurface, ACircleCarriedAlongALineSweepsACylinder) {
+  Scene s(R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"Z","at":[0,0,1]}
+{"op":"line","id":"g","through":["O","Z"]}
+{"op":"point_on","id":"P","object":"g","t":0.2}
+{"op":"point","id":"A1","at":[1,0,0]}
+{"op":"point","id":"A2","at":[1,0,1]}
+{"op":"line","id":"m1","through":["A1","A2"]}
+{"op":"point","id":"B1","at":[0,1,0]}
+{"op":"point","id":"B2","at":[0,1,1]}
+{"op":"line","id":"m2","through":["B1","B2"]}
+{"op":"plane_normal_to_line","id":"pi","line":"g","point":"P"}
+{"op":"intersect","id":"X","of":["pi","m1"]}
+{"op":"intersect","id":"Y","of":["pi","m2"]}
+{"op":"circle","id":"k","center":"P","point":"X","plane_point":"Y"}
+{"op":"locus_surface","id":"S","curve":"k","driver":"P","range":[0,2]}
+)");
+  ASSERT_TRUE(s.defined("S")) << s.reason("S");
+  EXPECT_NEAR(s.num("S", "area"), 4 * M_PI, 1e-6);
+  double worst = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2 * M_PI * (i + 0.3) / 8, z = 0.1 + 0.23 * i;
+    const std::string q = "q" + std::to_string(i);
+    s.apply(R"({"op":"point_on","id":")" + q + R"(","object":"S","near":[)" +
+            std::to_string(1.3 * std::cos(a)) + "," + std::to_string(1.3 * std::sin(a)) + "," +
+            std::to_string(z) + "]}");
+    EXPECT_NEAR(s.point(q).head<2>().norm(), 1.0, 1e-9);
+    s.apply(R"({"op":"principal_curvatures","id":")" + q + R"(c","surface":"S","point":")" + q + R"("})");
+    const double k1 = s.num(q + "c", "k1"), k2 = s.num(q + "c", "k2");
+    // k1 >= k2; with either orientation of the normal one is +-1, the other 0.
+    const double big = std::abs(k1) > std::abs(k2) ? k1 : k2, small = std::abs(k1) > std::abs(k2) ? k2 : k1;
+    worst = std::max({worst, std::abs(std::abs(big) - 1), std::abs(small)});
+  }
+  EXPECT_LT(worst, 1e-7);
+  std::printf("cylinder: principal curvature error %.3g\n", worst);
+}
