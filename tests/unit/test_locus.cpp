@@ -237,3 +237,29 @@ TEST(LocusSurface, ACircleCarriedAlongALineSweepsACylinder) {
   EXPECT_LT(worst, 1e-7);
   std::printf("cylinder: principal curvature error %.3g\n", worst);
 }
+
+TEST(Locus, AnAngleDriverRunsItsRangeInDegrees) {
+  // P is glued to the end of the helix (a parameter beyond it is clamped), so
+  // while the helix's angle runs, P traces the helix itself: radius 1, c = 0.5,
+  // curvature r/(r^2+c^2) = 0.8, torsion c/(r^2+c^2) = 0.4.
+  Scene s(R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"Z","at":[0,0,1]}
+{"op":"line","id":"ax","through":["O","Z"]}
+{"op":"point","id":"S","at":[1,0,0]}
+{"op":"helix","id":"h","axis":"ax","point":"S","parameter":0.5,"angle":360}
+{"op":"point_on","id":"P","object":"h","t":1e6}
+)");
+  EXPECT_THROW(s.apply(R"({"op":"locus","point":"P","driver":"h"})"), c3d::CommandError);  // no range
+  s.apply(R"({"op":"locus","id":"L","point":"P","driver":"h","range":[90,720]})");
+  ASSERT_TRUE(s.defined("L")) << s.reason("L");
+  EXPECT_VEC_NEAR(s.vec("L", "start"), Vec3(0, 1, 0.25 * M_PI), 1e-9);
+  EXPECT_VEC_NEAR(s.vec("L", "end"), Vec3(1, 0, 2 * M_PI), 1e-9);
+  for (double deg : {100.0, 333.3, 700.0}) {
+    const LocusProbe q = probe(s, "L", deg);
+    EXPECT_NEAR(q.point.head<2>().norm(), 1.0, 1e-9);
+    EXPECT_NEAR(q.point.z(), 0.5 * deg * M_PI / 180, 1e-9);
+    EXPECT_NEAR(q.curvature, 0.8, 1e-7);
+    EXPECT_NEAR(q.torsion, 0.4, 1e-6);
+  }
+}
