@@ -121,6 +121,19 @@ std::vector<Confusion> sweep_confusions(const json& e) {
   return out;
 }
 
+/// The confusion of a locus: the path of the driver itself (the curve the
+/// driver runs on) for the curve that the traced point follows.
+std::vector<Confusion> locus_confusions(const json& e) {
+  std::vector<Confusion> out;
+  if (!e.contains("driver") || !e["driver"].is_string()) return out;
+  const std::string driver = e["driver"].get<std::string>();
+  json c = {{"op", "locus"}, {"point", driver}, {"driver", driver}, {"id", "__cand"}};
+  if (e.contains("range")) c["range"] = e["range"];
+  out.push_back(Confusion{std::vector<json>{c}, "this is the path of the driver " + driver +
+                                                    " itself; the task asks for the locus of " + point_name(e)});
+  return out;
+}
+
 /// A scratch construction: the given objects and the task's reference
 /// construction except its last command.
 std::unique_ptr<Construction> scratch(const Exercise& ex, const Task& task) {
@@ -285,7 +298,8 @@ std::string diagnose_confusion(const Exercise& ex, const Task& task, const Value
   const json& e = task.expect.back();
   const std::string op = e.value("op", "");
   std::vector<Confusion> confusions;
-  if (e.contains("curve") && e.contains("point")) confusions = curve_point_confusions(e);
+  if (op == "locus") confusions = locus_confusions(e);
+  else if (e.contains("curve") && e.contains("point")) confusions = curve_point_confusions(e);
   else confusions = sweep_confusions(e);
   try {
     for (const Confusion& conf : confusions) {
