@@ -74,6 +74,8 @@ const char* const kScene = R"(
 {"op":"point","id":"M22","at":[0.4,6.4,0.04]}
 {"op":"nurbs_surface","id":"saddle","control":[["M00","M01","M02"],["M10","M11","M12"],["M20","M21","M22"]],"degree_u":2,"degree_v":2}
 {"op":"point_on","id":"Pm","object":"saddle","near":[0.22,6.21,0]}
+{"op":"midpoint","id":"Mc","of":["Pc","K2"]}
+{"op":"line","id":"lPK","through":["Pc","K3"]}
 )";
 
 const std::vector<std::string> kGrid = {"N00", "N01", "N02", "N10", "N11",
@@ -98,6 +100,7 @@ const std::map<std::string, Case>& cases() {
       {"cone", {{"D", "A", "B"}}},
       {"cuboid", {{"A", "E"}}},
       {"bspline", {{"Q1", "Q2", "Q3", "Q4"}}},
+      {"locus_surface", {{"lPK", "Pc"}}},
       {"interpolate", {{"A", "B", "C"}}},
       {"nurbs_surface", {kGrid}},
       {"interpolate_surface", {kGrid}},
@@ -106,6 +109,7 @@ const std::map<std::string, Case>& cases() {
       {"intersection", {{"box", "ball"}}},
       // Construct
       {"midpoint", {{"A", "B"}}},
+      {"locus", {{"Mc", "Pc"}}},
       {"symmetry_plane", {{"A", "B"}}},
       {"plane_normal_to_line", {{"lAB", "E"}}},
       {"line_normal_to_plane", {{"pABC", "E"}}},

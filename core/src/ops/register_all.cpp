@@ -14,6 +14,7 @@ void register_all(OperationRegistry& r) {
   register_surface_diffgeo_ops(r);
   register_surface_curvature_ops(r);
   register_measurement_ops(r);
+  register_locus_ops(r);
 }
 
 }  // namespace c3d::ops
