@@ -82,6 +82,12 @@ std::shared_ptr<Room> Classroom::open_room(const RoomEntry& e) {
       throw ClassError("room \"" + e.room + "\" is for exercise \"" + e.exercise +
                        "\", which was not given (--exercise)");
     for (const auto& g : it->second->exercise.given) c.given.push_back(ordered_json(g));
+    c.self_check = it->second->exercise.self_check.allowed;
+    c.max_checks = it->second->exercise.self_check.max_checks;
+    c.check_requested = [this] {
+      check_wanted_ = true;
+      grade_cv_.notify_all();
+    };
   }
   // The room exists before its flush callback can name it.
   auto holder = std::make_shared<std::weak_ptr<Room>>();
@@ -225,8 +231,9 @@ void Classroom::grade_loop() {
   std::unique_lock lock(grade_mu_);
   auto pause = std::chrono::steady_clock::duration(std::chrono::seconds(1));
   while (!stop_) {
-    grade_cv_.wait_for(lock, pause, [&] { return stop_; });
+    grade_cv_.wait_for(lock, pause, [&] { return stop_ || check_wanted_.load(); });
     if (stop_) break;
+    check_wanted_ = false;
     std::vector<std::shared_ptr<Room>> due;
     {
       std::lock_guard rooms_lock(mu_);
@@ -234,7 +241,7 @@ void Classroom::grade_loop() {
         if (!room || room->config().exercise.empty()) continue;
         const int64_t n = room->command_count();
         const auto it = graded_commands_.find(id);
-        if (it != graded_commands_.end() && it->second == n) continue;
+        if (it != graded_commands_.end() && it->second == n && !room->wants_check()) continue;
         graded_commands_[id] = n;
         due.push_back(room);
       }
@@ -243,8 +250,12 @@ void Classroom::grade_loop() {
     const auto start = std::chrono::steady_clock::now();
     for (const auto& room : due) {
       const auto& ex = exercises_.at(room->config().exercise);
+      // Requests taken before the journal is flushed: the grading sees the construction they asked about.
+      const auto checks = room->take_check_requests();
       room->flush_journal();
-      room->set_grade(grader::grade_session(*ex, room->config().journal_path));
+      auto grade = grader::grade_session(*ex, room->config().journal_path);
+      if (!checks.empty()) room->answer_checks(grade, checks);
+      room->set_grade(std::move(grade));
     }
     pause = std::max<std::chrono::steady_clock::duration>(std::chrono::seconds(1),
                                                           4 * (std::chrono::steady_clock::now() - start));

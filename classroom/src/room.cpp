@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "c3d/classroom/class_error.h"
 #include "c3d/classroom/view_messages.h"
@@ -9,6 +10,7 @@
 #include "c3d/core/state_hash.h"
 #include "c3d/core/journal/record_validation.h"
 #include "room_header.h"
+#include "self_check.h"
 #include "task_messages.h"
 
 namespace c3d::classroom {
@@ -20,9 +22,11 @@ using journal::CommandRecord;
 using journal::EventRecord;
 using journal::Sample;
 
-interaction::InteractionOptions layer_options(std::size_t given) {
+interaction::InteractionOptions layer_options(const RoomConfig& c) {
   interaction::InteractionOptions o;
-  o.first_seq = static_cast<int64_t>(given) + 1;
+  o.first_seq = static_cast<int64_t>(c.given.size()) + 1;
+  o.self_check = c.self_check;
+  o.max_checks = c.max_checks;
   // A drag's moves carry no state hash (the whole construction's hash costs
   // milliseconds per pen sample, docs/benchmarks.md "Interaction"); the next
   // other command's hash verifies the state after the drag.
@@ -59,6 +63,7 @@ struct Room::Impl {
   std::map<int64_t, ordered_json> placements;            // per user: {pos, rot}
   std::optional<grader::SessionResult> grade;
   bool grade_unsent = false;
+  std::vector<CheckRequest> check_requests;  // waiting for the grader
   bool flush_scheduled = false, later_scheduled = false;
   std::chrono::steady_clock::time_point views_sent{};
   // Arrival of the first message whose commands are not sent yet (latency).
@@ -75,7 +80,7 @@ struct Room::Impl {
       : config(c),
         schedule_flush(std::move(schedule)),
         clock(clk ? std::move(clk) : SteadyClock([] { return std::chrono::steady_clock::now(); })),
-        layer(construction, layer_options(c.given.size())) {}
+        layer(construction, layer_options(c)) {}
 
   double now() const {
     return base_t + std::chrono::duration<double>(clock() - opened).count();
@@ -106,6 +111,7 @@ struct Room::Impl {
       record(e);
       if (e.key == "preview" && e.data.contains("user") && e.data["user"].is_number_integer())
         previews[e.data["user"].get<int64_t>()] = e.data;
+      if (e.key == "check_request") note_check_request(e);
     }
   }
 
@@ -125,6 +131,7 @@ struct Room::Impl {
     }
   }
 
+  void note_check_request(const EventRecord& e);
   void start_new();
   void resume();
   void apply_given();
@@ -517,6 +524,44 @@ void Room::set_grade(grader::SessionResult grade) {
 LatencyStats Room::latency() const {
   std::lock_guard lock(impl_->mu);
   return impl_->latency;
+}
+
+}  // namespace c3d::classroom
+
+namespace c3d::classroom {
+
+void Room::Impl::note_check_request(const EventRecord& e) {
+  if (!e.data.contains("user") || !e.data["user"].is_number_integer()) return;
+  check_requests.push_back({e.data["user"].get<int64_t>(), e.data.value("n", int64_t{0})});
+  if (config.check_requested) config.check_requested();
+}
+
+bool Room::wants_check() const {
+  std::lock_guard lock(impl_->mu);
+  return !impl_->check_requests.empty();
+}
+
+std::vector<CheckRequest> Room::take_check_requests() {
+  std::lock_guard lock(impl_->mu);
+  return std::exchange(impl_->check_requests, {});
+}
+
+void Room::answer_checks(const grader::SessionResult& grade, const std::vector<CheckRequest>& requests) {
+  auto& m = *impl_;
+  std::lock_guard lock(m.mu);
+  if (m.closed) return;
+  for (const CheckRequest& r : requests) {
+    const double t = std::max(m.last_t, m.now());
+    const auto out = m.layer.answer_check(r.user, t, check_answer(grade, r.n));
+    m.journal_output(out);
+    for (const auto& e : out.events)
+      if (e.key == "check") {
+        ordered_json msg = e.data;
+        msg["type"] = "check";
+        m.send_all(text(msg), false);
+      }
+  }
+  m.want_flush(false, m.clock());
 }
 
 }  // namespace c3d::classroom

@@ -28,6 +28,7 @@ const char* widget_type_name(interaction::WidgetType t) {
 bool widget_on(const interaction::Widget& w, const interaction::UserView& v) {
   if (w.type == interaction::WidgetType::MenuTab) return w.menu && v.open_menu && *w.menu == *v.open_menu;
   if (w.name == "sys:point") return v.point_mode;
+  if (w.name == "sys:animate" || w.name == "sys:animate_once") return v.animating.has_value();
   return false;
 }
 

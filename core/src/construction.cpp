@@ -268,14 +268,20 @@ bool Construction::merge_into_drag(HistoryEntry& entry) {
   return true;
 }
 
+namespace {
+/// The "drag" token of a move or set ("" when the command has none).
+std::string drag_token(const nlohmann::json& command) {
+  auto it = command.find("drag");
+  if (it == command.end()) return {};
+  if (!it->is_string() || it->get<std::string>().empty() || it->get<std::string>().size() > 64)
+    throw CommandError("field 'drag': expected a non-empty string of at most 64 characters");
+  return it->get<std::string>();
+}
+}  // namespace
+
 CommandOutcome Construction::move(const nlohmann::json& command) {
   reject_unknown_keys(command, {"op", "id", "to", "user", "drag"}, "move");
-  std::string drag;
-  if (auto it = command.find("drag"); it != command.end()) {
-    if (!it->is_string() || it->get<std::string>().empty() || it->get<std::string>().size() > 64)
-      throw CommandError("field 'drag': expected a non-empty string of at most 64 characters");
-    drag = it->get<std::string>();
-  }
+  const std::string drag = drag_token(command);
   const int slot = slot_of(command, "move");
   const Definition& def = *slots_[slot].definition;
   if (!def.op->move)
@@ -312,10 +318,12 @@ CommandOutcome Construction::set(const nlohmann::json& command) {
   const Definition& def = *slots_[slot].definition;
   auto next = std::make_shared<Definition>(def);
   static const char* const kAttributes[] = {"visible", "layer", "color", "user"};
+  // Sets of one run (an animation: same token, same object) are one undo step, like a drag's moves.
+  const std::string drag = drag_token(command);
   bool changed_any = false;
   for (auto it = command.begin(); it != command.end(); ++it) {
     const std::string& key = it.key();
-    if (key == "op" || key == "id") continue;
+    if (key == "op" || key == "id" || key == "drag") continue;
     changed_any = true;
     if (std::find(std::begin(kAttributes), std::end(kAttributes), key) != std::end(kAttributes))
       continue;  // parsed below
@@ -337,9 +345,9 @@ CommandOutcome Construction::set(const nlohmann::json& command) {
   parse_attributes(command, next->attributes);
   check_field_presence(*def.op, next->fields);
   next->inputs = referenced_slots(next->fields);
-  HistoryEntry entry{{}, auto_id_, auto_id_};
+  HistoryEntry entry{{}, auto_id_, auto_id_, drag, slot};
   redefine(slot, next, entry);
-  commit(std::move(entry));
+  if (!merge_into_drag(entry)) commit(std::move(entry));
   return {def.id, {def.id}};
 }
 

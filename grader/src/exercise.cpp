@@ -108,6 +108,25 @@ Task parse_task(const nlohmann::json& j, std::size_t index, const Tolerance& exe
   return t;
 }
 
+/// true, false, or {"max_checks": n} (n from 0, no limit, to 1000).
+SelfCheck parse_self_check(const nlohmann::json& v) {
+  SelfCheck s;
+  if (v.is_boolean()) {
+    s.allowed = v.get<bool>();
+    return s;
+  }
+  if (!v.is_object()) fail("self_check", "expected true, false or {\"max_checks\": n}");
+  for (const auto& [key, value] : v.items())
+    if (key != "max_checks") fail("self_check", "unknown key '" + key + "' (max_checks)");
+  s.allowed = true;
+  if (auto it = v.find("max_checks"); it != v.end()) {
+    if (!it->is_number_integer() || it->get<int64_t>() < 0 || it->get<int64_t>() > 1000)
+      fail("self_check.max_checks", "expected an integer from 0 (no limit) to 1000");
+    s.max_checks = it->get<int64_t>();
+  }
+  return s;
+}
+
 }  // namespace
 
 double Exercise::max_score() const {
@@ -119,9 +138,10 @@ double Exercise::max_score() const {
 Exercise parse_exercise(const nlohmann::json& doc) {
   if (!doc.is_object()) throw ExerciseError("an exercise is a JSON object");
   static const std::set<std::string> known{"exercise", "title", "given", "tasks", "tolerance",
-                                           "vary", "trials", "seed", "description"};
+                                           "vary", "trials", "seed", "description", "self_check"};
   for (const auto& [key, value] : doc.items())
-    if (!known.count(key)) fail(key, "unknown key (exercise, title, given, tasks, tolerance, vary, trials, seed)");
+    if (!known.count(key))
+      fail(key, "unknown key (exercise, title, given, tasks, tolerance, vary, trials, seed, self_check)");
   Exercise ex;
   ex.id = text_at(doc, "exercise", true);
   ex.title = text_at(doc, "title", false);
@@ -146,6 +166,7 @@ Exercise parse_exercise(const nlohmann::json& doc) {
     if (!it->is_number_integer() || it->get<int64_t>() < 0) fail("seed", "expected a non-negative integer");
     ex.seed = it->get<uint64_t>();
   }
+  if (auto it = doc.find("self_check"); it != doc.end()) ex.self_check = parse_self_check(*it);
   if (auto it = doc.find("vary"); it != doc.end()) {
     if (!it->is_array()) fail("vary", "expected a list of {\"id\", \"within\"}");
     for (std::size_t i = 0; i < it->size(); ++i) {

@@ -72,6 +72,7 @@ void InteractionLayer::Impl::add_attributes(const UserState& u, ordered_json& cm
 
 std::optional<CommandOutcome> InteractionLayer::Impl::apply(LayerOutput& out, double t,
                                                             UserState& u, ordered_json cmd) {
+  stop_animations_for(out, t, cmd);
   CommandOutcome outcome;
   try {
     outcome = c.apply(nlohmann::json(cmd));
@@ -132,6 +133,7 @@ void InteractionLayer::Impl::prune(LayerOutput& out, double t) {
       emit_selection(out, t, u);
     }
     if (u.highlight && !c.find(*u.highlight)) set_highlight(out, t, u, std::nullopt);
+    if (u.animation && !c.find(u.animation->id)) stop_animation(out, t, u, "gone");
     if (u.press_target && !c.find(*u.press_target)) {
       if (u.dragging)
         emit(out, t, "drag",
@@ -203,6 +205,7 @@ LayerOutput InteractionLayer::feed(const journal::Sample& s) {
   const auto pose = Pose::from_sample(s);
   if (!pose) return out;
   m.last_t = s.t;
+  m.animate(out, s.t);
   detail::UserState& u = m.user(name->user);
   if (u.rig) u.rig->follow(name->type, *pose, s.buttons);
   switch (name->type) {
@@ -290,6 +293,8 @@ UserView InteractionLayer::view(int64_t user) const {
   v.active_layer = u.active_layer;
   v.hidden_layers = u.hidden_layers;
   v.slider_values = u.slider_values;
+  if (u.animation) v.animating = u.animation->id;
+  v.checks = u.checks;
   return v;
 }
 

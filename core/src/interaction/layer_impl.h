@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "c3d/core/interaction/animation.h"
 #include "c3d/core/interaction/input_mapping.h"
 #include "c3d/core/interaction/interaction_layer.h"
 
@@ -56,6 +57,19 @@ struct UserState {
   std::string status;
   bool status_error = false;
   std::optional<DesktopRig> rig;
+
+  /// A running animation: `set` {id, field: run.value_at(t), drag: token} at each new sample time.
+  struct Animation {
+    std::string id, field;
+    bool integer = false;  // an Integer field: the value is rounded
+    AnimationRun run;
+    std::string token;     // "anim<user>:<k>"
+    double last_t = 0;     // time of the last set
+  };
+  std::optional<Animation> animation;
+  int64_t animations = 0;   // runs started (numbers the tokens)
+  std::string last_slider;  // field of the slider pressed last ("" none)
+  int64_t checks = 0;       // self-checks asked
 };
 
 /// A number for the status line: shortest round-trip form, at most 6 significant digits.
@@ -129,6 +143,14 @@ struct InteractionLayer::Impl {
   void update_preview(LayerOutput& out, double t, UserState& u, const Widget* w);
   void clear_preview(LayerOutput& out, double t, UserState& u);
   void emit_menu(LayerOutput& out, double t, UserState& u);
+  // --- animation and self-check (animation_input.cpp, check_input.cpp)
+  void press_animate(LayerOutput& out, double t, UserState& u, AnimationMode mode);
+  /// Issues every running animation's set for time t (once per new sample time).
+  void animate(LayerOutput& out, double t);
+  void stop_animation(LayerOutput& out, double t, UserState& u, const std::string& reason);
+  /// Before a command: animations other than the one issuing it stop, so a run stays one undo step.
+  void stop_animations_for(LayerOutput& out, double t, const ordered_json& cmd);
+  void press_check(LayerOutput& out, double t, UserState& u);
   MappingInput mapping_input(const UserState& u, const std::optional<std::string>& choice,
                              const std::optional<std::string>& alternative = {}) const;
 };

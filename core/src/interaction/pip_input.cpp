@@ -154,6 +154,7 @@ void InteractionLayer::Impl::pip_press(LayerOutput& out, double t, UserState& u,
     case WidgetType::Slider:
       u.press = UserState::Press::Slider;
       u.slider = w.slider;
+      u.last_slider = w.slider->field;
       slider_to(out, t, u, panel);
       break;
   }
@@ -293,6 +294,13 @@ void InteractionLayer::Impl::press_system(LayerOutput& out, double t, UserState&
       set_highlight(out, t, u, std::nullopt);
       break;
     }
+    case SystemButton::Animate:
+    case SystemButton::AnimateOnce:
+      press_animate(out, t, u, b == SystemButton::Animate ? AnimationMode::Bounce : AnimationMode::Once);
+      return;
+    case SystemButton::Check:
+      press_check(out, t, u);
+      return;
     case SystemButton::LayerAssign: {
       if (u.selection.empty()) {
         set_status(out, t, u, "To layer: select the objects to move first", true);

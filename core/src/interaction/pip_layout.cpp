@@ -49,6 +49,15 @@ constexpr SystemInfo kSystem[kSystemButtonCount] = {
      "Hides or shows the active layer in your view (hidden objects cannot be picked)."},
     {SystemButton::LayerAssign, "layer_assign", "To layer",
      "Moves the selected objects to the active layer."},
+    {SystemButton::Animate, "animate", "Animate",
+     "Starts or stops an animation: the selected point glued to a curve runs along it (or the "
+     "selected helix or sweep runs its last-used slider's range), back and forth, the whole range "
+     "in 4 seconds. A whole run is one step for Undo."},
+    {SystemButton::AnimateOnce, "animate_once", "Run once",
+     "Like Animate, but runs once from the start of the range to its end, then stops."},
+    {SystemButton::Check, "check", "Check",
+     "Asks whether your construction solves the exercise's tasks: per task done or not yet, "
+     "with a hint (only in exercises that allow checks; they may limit how many)."},
 };
 
 std::string number_text(double v) {

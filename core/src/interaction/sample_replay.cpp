@@ -58,6 +58,8 @@ InteractionOptions recorded_interaction_options(const journal::SessionHeader& he
   o.record_hashes = bool_option(*io, "record_hashes", o.record_hashes);
   o.hash_drag_moves = bool_option(*io, "hash_drag_moves", o.hash_drag_moves);
   o.first_seq = integer_option(*io, "first_seq", o.first_seq, 1, int64_t{1} << 53);
+  o.self_check = bool_option(*io, "self_check", o.self_check);
+  o.max_checks = integer_option(*io, "max_checks", o.max_checks, 0, 1000000);
   return o;
 }
 

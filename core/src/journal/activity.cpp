@@ -106,7 +106,10 @@ struct ActivityCounter::Impl {
       u.drag_token = token;
       return;
     }
-    u.drag_token.clear();
+    // The sets of one animation run (one drag token) are one edit.
+    const std::string token = op == "set" ? text_of(c.command, "drag") : std::string();
+    if (!token.empty() && token == u.drag_token) return;
+    u.drag_token = token;
     if (op == "undo" || op == "redo") {
       // The points undone or redone are somewhere the records do not say.
       positions.clear();
@@ -139,6 +142,10 @@ struct ActivityCounter::Impl {
         ++u.a.pip_errors;
         push(u, {TimelineEntry::Kind::Error, e.t, e.t, text_of(e.data, "text")});
       }
+    } else if (e.key == "check") {
+      ++u.a.checks;
+    } else if (e.key == "animation") {
+      if (text_of(e.data, "phase") == "start") ++u.a.animations;
     } else if (e.key == "menu") {
       const std::string open = text_of(e.data, "open");
       if (!open.empty() && open != u.open_menu) {
@@ -185,6 +192,8 @@ ordered_json activity_to_json(const UserActivity& a, bool timeline) {
                     {"moves", a.moves},
                     {"drag_path", a.drag_path},
                     {"pip_errors", a.pip_errors},
+                    {"checks", a.checks},
+                    {"animations", a.animations},
                     {"menu_opens", a.menu_opens},
                     {"menus", a.menus},
                     {"idle_time", a.idle_time},

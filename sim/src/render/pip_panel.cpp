@@ -109,6 +109,7 @@ std::string panel_key(const interaction::UserView& v) {
     add(format_value(val));
   }
   add(v.color);
+  add(v.animating ? "a" : "");
   return k;
 }
 
@@ -148,6 +149,11 @@ Image render_pip_panel(const interaction::UserView& view, const interaction::Pip
       case WidgetType::SystemButton:
         fill = {0.33f, 0.27f, 0.22f, 1};
         if (wd.system == interaction::SystemButton::Point && view.point_mode) {
+          fill = {0.20f, 0.65f, 0.25f, 1};
+        }
+        // A running animation lights both of its buttons (either stops it).
+        if ((wd.system == interaction::SystemButton::Animate ||
+             wd.system == interaction::SystemButton::AnimateOnce) && view.animating) {
           fill = {0.20f, 0.65f, 0.25f, 1};
         }
         break;

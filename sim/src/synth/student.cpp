@@ -223,6 +223,7 @@ void Student::set_active_layer(int64_t user, int64_t target) {
 
 void Student::perform(const ScriptCommand& sc, int64_t user) {
   const std::string op = sc.command.value("op", "");
+  if (op == "set" && sc.command.contains("drag")) return animate(sc, user);
   if (op == "set") return set(sc, user);
   if (op == "delete") return erase(sc, user);
   if (op == "undo" || op == "redo") return history(sc, user, op == "undo");

@@ -65,6 +65,9 @@ class Student {
   Vec3 desktop_point_place(std::size_t line, int64_t user, const Vec3& at,
                            const std::string& object);
   void set(const ScriptCommand& sc, int64_t user);
+  /// A `set` with a drag token: an animation run once to the end of its range
+  /// (Run once; student_animation.cpp).
+  void animate(const ScriptCommand& sc, int64_t user);
   /// Presses Next until an intersection's part is the script's (inexact mode).
   void follow_reference_part(std::size_t line, int64_t user, const std::string& sid,
                              const std::string& script_id);

@@ -88,6 +88,10 @@ class Classroom {
   std::mutex grade_mu_;
   std::condition_variable grade_cv_;
   bool stop_ = false;
+  // A room's user asked for a self-check: the grading thread wakes early. Set
+  // without grade_mu_ (rooms call it under their own lock, which the grading
+  // thread takes while holding grade_mu_); a lost wake-up waits one pause.
+  std::atomic<bool> check_wanted_{false};
   bool closed_ = false;
 };
 

@@ -54,6 +54,19 @@ struct RoomConfig {
   std::string journal_path;
   std::optional<std::string> key;  // the class key (HMAC of the chain)
   std::size_t max_users = 64;
+  /// The exercise's self-check (grader::SelfCheck): Check on the PIP asks,
+  /// the classroom's grading thread answers (answer_checks).
+  bool self_check = false;
+  int64_t max_checks = 0;  // per user, 0: no limit
+  /// Called (with the room's lock held: it must not block or call the room)
+  /// when a user asks for a check.
+  std::function<void()> check_requested;
+};
+
+/// A user's press of Check, waiting for the grader.
+struct CheckRequest {
+  int64_t user = 0;
+  int64_t n = 0;  // the user's checks so far, this one included
 };
 
 using SteadyClock = std::function<std::chrono::steady_clock::time_point()>;
@@ -126,6 +139,14 @@ class Room {
   /// Commands journaled so far (the live grader grades again when they change).
   int64_t command_count() const;
   void set_grade(grader::SessionResult grade);
+  /// Whether users wait for a check, and the requests (taken: the next call gives the newer ones).
+  bool wants_check() const;
+  std::vector<CheckRequest> take_check_requests();
+  /// Answers the requests with a grading of the journal made after they came:
+  /// per task done / not yet and the diagnosis note, shown on each asking
+  /// user's PIP, journaled as "check" events and sent to every client as a
+  /// "check" message (docs/classroom.md "Self-check").
+  void answer_checks(const grader::SessionResult& grade, const std::vector<CheckRequest>& requests);
   const RoomConfig& config() const { return config_; }
   /// Session time now (seconds since the journal's start, continued across restarts).
   double session_time() const;

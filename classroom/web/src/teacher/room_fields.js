@@ -29,14 +29,15 @@ export function roomTasks(room) {
 }
 
 // The process metrics of the room's latest grading, per user: {name, time, commands, undos, redos,
-// drags, errors, idle} (time and idle in seconds), by the users' indices.
+// drags, errors, checks, idle} (time and idle in seconds; checks: self-checks asked and answered), by
+// the users' indices.
 export function roomActivity(room) {
   const users = Array.isArray(room?.tasks?.process?.users) ? room.tasks.process.users : [];
   const names = new Map(roomUsers(room).map((u) => [u.index, u.name]));
   return users.filter((u) => u && Number.isInteger(u.user)).map((u) => ({
     name: names.get(u.user) ?? `user ${u.user}`,
     time: num(u.time_on_task), commands: num(u.commands), undos: num(u.undos), redos: num(u.redos),
-    drags: num(u.drags), errors: num(u.pip_errors), idle: num(u.idle_time),
+    drags: num(u.drags), errors: num(u.pip_errors), checks: num(u.checks), idle: num(u.idle_time),
   }));
 }
 

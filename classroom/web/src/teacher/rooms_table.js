@@ -46,7 +46,7 @@ export class RoomsTable {
       const seconds = (v) => (v === null ? '–' : `${Math.round(v)} s`);
       const activity = F.roomActivity(room).map((a) => el('div', { className: 'activity', dataset: { user: a.name } },
         `${a.name}: ${seconds(a.time)}, ${a.commands ?? '–'} commands, ${a.undos ?? '–'} undos, ` +
-        `${a.drags ?? '–'} drags, ${a.errors ?? '–'} PIP errors, idle ${seconds(a.idle)}`));
+        `${a.drags ?? '–'} drags, ${a.errors ?? '–'} PIP errors, ${a.checks ?? '–'} checks, idle ${seconds(a.idle)}`));
       return el('tr', { dataset: { room: id } },
         el('td', {}, el('b', {}, F.roomName(room)), el('br'), el('small', {}, id)),
         el('td', { className: 'code' }, F.roomCode(room)),

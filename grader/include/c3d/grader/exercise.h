@@ -47,6 +47,13 @@ struct Vary {
   double within = 0;  // metres
 };
 
+/// The self-check (docs/grader.md "Self-check"): whether Check on the PIP is
+/// offered in a session of the exercise, and how many checks a student has.
+struct SelfCheck {
+  bool allowed = false;
+  int64_t max_checks = 0;  // 0: no limit
+};
+
 struct Exercise {
   std::string id;     // "exercise"
   std::string title;
@@ -57,6 +64,7 @@ struct Exercise {
   std::vector<Vary> vary;
   int trials = 0;
   uint64_t seed = 1;
+  SelfCheck self_check;
   std::string source_digest;  // SHA-256 of the file's bytes (gradebook)
 
   double max_score() const;

@@ -39,7 +39,14 @@
 // gone), "status" {user, text, error}, "mode" {user, point_mode},
 // "frenet" {user, id, visible}, "drag" {user, id, token, phase},
 // "slider" {user, field, value}, "layer" {user, active, hidden},
-// "gaze" {user, position, direction, up}.
+// "gaze" {user, position, direction, up}, "animation" {user, id, field,
+// phase: "start" (mode, speed, from, to, token) | "stop" (reason, token)},
+// "check_request" {user, n, left?}, "check" {user, n, graded, done, total, tasks, left?}.
+//
+// Animation (Animate / Run once): from the press on, every sample with a later
+// time than the last issues `set` {id, t | parameter | angle: value, drag:
+// "anim<N>:<k>"}, the value a closed form of the sample time (animation.h);
+// any other command stops the run first, so a run is one undo step.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -72,6 +79,11 @@ struct InteractionOptions {
   bool hash_drag_moves = true;
   /// seq of the first command the layer issues (later ones count up).
   int64_t first_seq = 1;
+  /// The session's exercise allows the self-check (Check on the PIP asks; a
+  /// front end that can grade answers with answer_check).
+  bool self_check = false;
+  /// Checks each user may ask (0: no limit).
+  int64_t max_checks = 0;
 };
 
 /// What one input did.
@@ -104,6 +116,8 @@ struct UserView {
   std::vector<int64_t> hidden_layers;
   std::map<std::string, double, std::less<>> slider_values;
   std::string color;              // user_color(user)
+  std::optional<std::string> animating;  // id of the object the user's animation runs
+  int64_t checks = 0;             // self-checks asked
 };
 
 class InteractionLayer {
@@ -123,6 +137,13 @@ class InteractionLayer {
   /// their home samples) and feeds the samples it produces, which are
   /// returned in LayerOutput::samples for the recorder.
   LayerOutput feed_key(const KeyEvent& key);
+
+  /// A front end's answer to user's check request (a "check_request" event):
+  /// {"n", "graded", "error"?, "tasks": [{"name", "done", "note"}]}. Shows it
+  /// on the user's PIP (status line: tasks done; help area: a hint per task
+  /// not yet done) and returns the "check" event to journal
+  /// {user, n, graded, done, total, tasks, left?} with the "status" and "hover" events.
+  LayerOutput answer_check(int64_t user, double t, const nlohmann::ordered_json& answer);
 
   /// Users seen so far, ascending.
   std::vector<int64_t> users() const;

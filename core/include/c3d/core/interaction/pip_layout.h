@@ -69,8 +69,11 @@ enum class SystemButton : uint8_t {
   LayerNext,    // active layer + 1
   LayerHide,    // hide / show the active layer in this user's view
   LayerAssign,  // move the selected objects to the active layer
+  Animate,      // start (back and forth) or stop the animation of the selected glued point or slider field
+  AnimateOnce,  // start (once through the range) or stop it
+  Check,        // self-check: ask the grader about the construction (exercises that allow it)
 };
-inline constexpr int kSystemButtonCount = 12;
+inline constexpr int kSystemButtonCount = 15;
 std::string_view system_button_name(SystemButton b);  // "point", "frenet", ...
 
 /// A slider of the Transform menu: it sets the field of its name of a

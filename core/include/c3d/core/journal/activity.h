@@ -60,6 +60,8 @@ struct UserActivity {
   /// undo or redo) is not counted.
   double drag_path = 0;
   std::size_t pip_errors = 0;      // "status" events with error true
+  std::size_t checks = 0;          // self-checks answered ("check" events)
+  std::size_t animations = 0;      // animation runs ("animation" events of phase start)
   std::size_t menu_opens = 0;      // "menu" events that open a menu other than the one open
   std::vector<std::string> menus;  // the menus opened, each once, in the order first opened
   double idle_time = 0;            // the sum of the gaps longer than idle_after

@@ -1,0 +1,67 @@
+// Check on the PIP: the layer asks (a "check_request" event) only where the
+// session's exercise allows it and within its limit, and shows a front end's
+// answer: tasks done on the status line, a hint per task not yet done.
+#include <gtest/gtest.h>
+
+#include "interaction_test_support.h"
+
+namespace {
+
+using namespace c3d;
+using namespace c3d::itest;
+
+TEST(InteractionSelfCheck, WithoutTheExercisesPermissionCheckIsAnError) {
+  Construction c;
+  InteractionLayer layer(c);
+  Rig rig(layer);
+  rig.start();
+  rig.press("sys:check");
+  EXPECT_TRUE(events_of(rig.last, "check_request").empty());
+  EXPECT_EQ(last_status(rig.last), "Check: this session's exercise offers no self-check");
+  EXPECT_TRUE(layer.view(0).status_error);
+  EXPECT_EQ(layer.view(0).checks, 0);
+}
+
+TEST(InteractionSelfCheck, RequestsAreCountedLimitedAndAnswersShown) {
+  Construction c;
+  InteractionOptions o;
+  o.self_check = true;
+  o.max_checks = 2;
+  InteractionLayer layer(c, o);
+  Rig rig(layer);
+  rig.start();
+  rig.press("sys:check");
+  auto requests = events_of(rig.last, "check_request");
+  ASSERT_EQ(requests.size(), 1u);
+  EXPECT_EQ(requests[0].data, (J{{"user", 0}, {"n", 1}, {"left", 1}}));
+  EXPECT_EQ(last_status(rig.last), "Check 1: asking the grader");
+  EXPECT_TRUE(rig.log.commands.empty());
+
+  const J answer = {{"n", 1},
+                    {"graded", true},
+                    {"tasks",
+                     {{{"name", "midpoint"}, {"done", true}, {"note", ""}},
+                      {{"name", "tangent"}, {"done", false}, {"note", "this is the normal at P"}}}}};
+  const LayerOutput shown = layer.answer_check(0, rig.t, answer);
+  const auto checks = events_of(shown, "check");
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_EQ(checks[0].data["done"], 1);
+  EXPECT_EQ(checks[0].data["total"], 2);
+  EXPECT_EQ(checks[0].data["left"], 1);
+  EXPECT_EQ(checks[0].data["tasks"][1], (J{{"name", "tangent"}, {"done", false}, {"note", "this is the normal at P"}}));
+  EXPECT_EQ(last_status(shown), "Check 1: 1 of 2 tasks done (1 checks left)");
+  EXPECT_EQ(layer.view(0).help, "tangent: not yet - this is the normal at P");
+  EXPECT_TRUE(shown.commands.empty());
+
+  const LayerOutput failed = layer.answer_check(0, rig.t, J{{"n", 1}, {"graded", false}, {"error", "too large"}});
+  EXPECT_EQ(last_status(failed), "Check 1: not graded: too large (1 checks left)");
+
+  rig.press("sys:check");
+  ASSERT_EQ(events_of(rig.last, "check_request").size(), 1u);
+  rig.press("sys:check");
+  EXPECT_TRUE(events_of(rig.last, "check_request").empty());
+  EXPECT_EQ(last_status(rig.last), "Check: no checks left (2 of 2 used)");
+  EXPECT_EQ(layer.view(0).checks, 2);
+}
+
+}  // namespace
