@@ -14,6 +14,8 @@
 //   * BM_DragSample[NoHash]: one sample of a drag of a free point with ten
 //     dependents: a move command (one undo step) with or without the state
 //     hash of the 200-object construction in its record;
+//   * BM_AnimationSample[NoHash]: one sample of an animation of a glued
+//     point whose Frenet frame follows (a `set` of its t, one undo step);
 //   * BM_StateHashScene: the state hash of the 200-object scene;
 //   * BM_IndexSyncUnchanged, BM_IndexBuild: the index's per-sample check and
 //     building all 200 proxies.
@@ -218,6 +220,42 @@ void drag(benchmark::State& state, bool hashes) {
   state.counters["commands_per_sample"] = double(commands) / double(i);
   state.counters["undo_steps"] = double(s.c.undo_position());
 }
+/// One sample of an animation (Animate on the PIP) of the glued point on_9,
+/// whose Frenet frame follows: a `set` of its t (one undo step), with or
+/// without the state hash in its record. The samples are the HMD's: the pen
+/// rests on the button.
+void animation(benchmark::State& state, bool hashes) {
+  InteractionOptions o;
+  o.record_hashes = hashes;
+  Setup s(o);
+  const Vec3 at = std::get<PointValue>(*s.c.find("on_9")->evaluation.value).point;
+  s.layer.feed(sample("pen0", s.t += 1.0 / 120, at, 0));
+  s.layer.feed(sample("pen0", s.t += 1.0 / 120, at, 1));
+  s.layer.feed(sample("pen0", s.t += 1.0 / 120, at, 0));  // on_9 selected
+  for (const Widget& w : s.layer.widgets(0))
+    if (w.name == "sys:animate") {
+      const Vec2 m = w.rect.center();
+      const Vec3 tip = *s.layer.panel_to_world(0, Vec3(m.x(), m.y(), 0.005));
+      s.layer.feed(sample("pen0", s.t += 1.0 / 120, tip, 0));
+      s.layer.feed(sample("pen0", s.t += 1.0 / 120, tip, 1));
+      s.layer.feed(sample("pen0", s.t += 1.0 / 120, tip, 0));
+    }
+  if (!s.layer.view(0).animating) state.SkipWithError("the animation did not start");
+  long i = 0, commands = 0;
+  for (auto _ : state) {
+    ++i;
+    LayerOutput out = s.layer.feed(sample("hmd0", s.t += 1.0 / 120, Vec3(0.8, -1, 1.6)));
+    commands += static_cast<long>(out.commands.size());
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["commands_per_sample"] = double(commands) / double(i);
+  state.counters["undo_steps"] = double(s.c.undo_position());
+}
+void BM_AnimationSample(benchmark::State& state) { animation(state, true); }
+void BM_AnimationSampleNoHash(benchmark::State& state) { animation(state, false); }
+BENCHMARK(BM_AnimationSample)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnimationSampleNoHash)->Unit(benchmark::kMicrosecond);
+
 /// Per-sample times of the scene path, one by one: the median, the 99th
 /// percentile and the slowest of 20,000 samples (per iteration).
 void BM_PenSampleSceneTail(benchmark::State& state) {

@@ -110,7 +110,9 @@ TEST(Animation, GluedPointFollowsSpeedAndSampleTimesAndReversesAtTheEnds) {
     ASSERT_EQ(r.command["id"], "P");
     const double v = r.command["t"];
     EXPECT_NEAR(v, bounce(0, two_pi, s0, speed, r.t - t0), 1e-12) << "at t = " << r.t;
-    if (i > 0) EXPECT_GT(r.t, sets[i - 1].t);  // one set per sample time
+    if (i > 0) {
+      EXPECT_GT(r.t, sets[i - 1].t);  // one set per sample time
+    }
     if (i > 1) {
       const double a = sets[i - 2].command["t"], b = sets[i - 1].command["t"];
       if ((b - a) * (v - b) < 0) ++reversals;

@@ -55,7 +55,7 @@ void register_point_ops(OperationRegistry& r) {
          .result = Kind::Point,
          .fields = {ref("object", kCurveKinds | kSurfaceKinds, "the curve or surface to glue to"),
                     optional(vec3("near", "the glued point is the object's point nearest to this")),
-                    settable(optional(number("t", -1e9, 1e9, false, "curve parameter (settable: animation runs it)"))),
+                    settable(optional(number("t", -1e9, 1e9, false, "curve parameter"))),
                     optional(vec2("uv", "surface parameters"))},
          .one_of = {{{"near"}, {"t"}, {"uv"}}},
          .build = build_point_on,
