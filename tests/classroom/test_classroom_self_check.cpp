@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include "c3d/classroom/classroom.h"
@@ -77,21 +78,39 @@ bool wait_for_check(const CapturingClient& c, std::size_t n) {
   return false;
 }
 
+/// A classroom offering one exercise, a room of it, and the student "ann" in it as user 0.
+struct Class {
+  Classroom classroom;
+  CreatedRoom created;
+  std::shared_ptr<Room> room;
+  std::shared_ptr<CapturingClient> client = std::make_shared<CapturingClient>();
+  ConnectionClock cc;
+  FakeClock clock;
+  Class(const c3d::test::TempDir& dir, const std::string& exercise)
+      : classroom(options_for(dir, exercise), {}), created(classroom.create_room("Room", "mid", false)),
+        room(classroom.room_for_join(created.code, "ann")) {
+    if (!room) throw std::runtime_error("no room for the join code");
+    if (room->join("ann", client) != 0) throw std::runtime_error("ann is not user 0");
+  }
+  static ServeOptions options_for(const c3d::test::TempDir& dir, const std::string& exercise) {
+    ServeOptions o;
+    o.data_dir = (dir.path() / "data").string();
+    o.exercises = {exercise};
+    return o;
+  }
+};
+
 TEST(ClassroomSelfCheck, CheckAnswersPerTaskWithHintsWithinTheExercisesLimit) {
   c3d::test::TempDir dir;
   const std::string exercise = (dir.path() / "mid.json").string();
   std::ofstream(exercise) << kExercise;
-  ServeOptions options;
-  options.data_dir = (dir.path() / "data").string();
-  options.exercises = {exercise};
-  Classroom classroom(options, {});
-  const CreatedRoom created = classroom.create_room("Room", "mid", false);
-  const auto room = classroom.room_for_join(created.code, "ann");
-  ASSERT_TRUE(room);
-  auto client = std::make_shared<CapturingClient>();
-  ASSERT_EQ(room->join("ann", client), 0);
-  ConnectionClock cc;
-  FakeClock clock;
+  Class k(dir, exercise);
+  Classroom& classroom = k.classroom;
+  const CreatedRoom& created = k.created;
+  const auto& room = k.room;
+  const auto& client = k.client;
+  ConnectionClock& cc = k.cc;
+  FakeClock& clock = k.clock;
 
   // First check: nothing built yet.
   test::press_widget(*room, 0, cc, *client, clock, "sys:check");
@@ -161,24 +180,17 @@ TEST(ClassroomSelfCheck, AnExerciseWithoutSelfCheckOffersNone) {
   json doc = json::parse(kExercise);
   doc.erase("self_check");
   std::ofstream(exercise) << doc.dump();
-  ServeOptions options;
-  options.data_dir = (dir.path() / "data").string();
-  options.exercises = {exercise};
-  Classroom classroom(options, {});
-  const CreatedRoom created = classroom.create_room("Room", "mid", false);
-  const auto room = classroom.room_for_join(created.code, "ann");
-  auto client = std::make_shared<CapturingClient>();
-  room->join("ann", client);
-  ConnectionClock cc;
-  FakeClock clock;
-  test::press_widget(*room, 0, cc, *client, clock, "sys:check");
+  Class k(dir, exercise);
+  Room& room = *k.room;
+  CapturingClient& client = *k.client;
+  test::press_widget(room, 0, k.cc, client, k.clock, "sys:check");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  EXPECT_TRUE(checks_of(*client).empty());
-  EXPECT_FALSE(room->wants_check());
-  room->flush();
-  EXPECT_EQ(client->last_user(0)["status"], "Check: this session's exercise offers no self-check");
-  EXPECT_EQ(client->last_user(0)["status_error"], true);
-  classroom.close();
+  EXPECT_TRUE(checks_of(client).empty());
+  EXPECT_FALSE(room.wants_check());
+  room.flush();
+  EXPECT_EQ(client.last_user(0)["status"], "Check: this session's exercise offers no self-check");
+  EXPECT_EQ(client.last_user(0)["status_error"], true);
+  k.classroom.close();
 }
 
 }  // namespace

@@ -10,13 +10,17 @@ namespace {
 using namespace c3d;
 using namespace c3d::synth_test;
 
-TEST(SynthAnimation, RunOnceOfAGluedPointAndOfTheAngleSliderReplayExactly) {
-  const Script script = script_of(R"(
+/// A circle of radius 0.1 about O in the xy plane and P glued to it.
+const std::string kCircle = R"(
 {"op":"point","id":"O","at":[0,0,0]}
 {"op":"point","id":"X","at":[0.1,0,0]}
 {"op":"point","id":"Y","at":[0,0.1,0]}
 {"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"}
 {"op":"point_on","id":"P","object":"k","near":[0.0707,0.0707,0]}
+)";
+
+TEST(SynthAnimation, RunOnceOfAGluedPointAndOfTheAngleSliderReplayExactly) {
+  const Script script = script_of(kCircle + R"(
 {"op":"set","id":"P","t":6.283185307179586,"drag":"run1"}
 {"op":"point","id":"B","at":[0,0,0.3]}
 {"op":"line","id":"ax","through":["O","B"]}
@@ -40,12 +44,7 @@ TEST(SynthAnimation, RunOnceOfAGluedPointAndOfTheAngleSliderReplayExactly) {
 }
 
 TEST(SynthAnimation, AnEndThePipCannotRunToIsRefused) {
-  const Script script = script_of(R"(
-{"op":"point","id":"O","at":[0,0,0]}
-{"op":"point","id":"X","at":[0.1,0,0]}
-{"op":"point","id":"Y","at":[0,0.1,0]}
-{"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"}
-{"op":"point_on","id":"P","object":"k","near":[0.0707,0.0707,0]}
+  const Script script = script_of(kCircle + R"(
 {"op":"set","id":"P","t":3,"drag":"run1"}
 )");
   MemoryJournal journal;

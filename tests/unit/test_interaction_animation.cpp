@@ -28,6 +28,23 @@ void circle_scene(Construction& c) {
   exec(c, R"({"op":"point_on","id":"P","object":"k","near":[0.0707,0.0707,0]})");
 }
 
+Construction& with_circle(Construction& c) {
+  circle_scene(c);
+  return c;
+}
+
+/// The circle scene with P selected and Animate pressed by user 0.
+struct AnimatedCircle {
+  Construction c;
+  InteractionLayer layer;
+  Rig rig;
+  AnimatedCircle() : layer(with_circle(c)), rig(layer) {
+    rig.start();
+    rig.select("P");
+    rig.press("sys:animate");
+  }
+};
+
 Vec3 position(const Construction& c, const std::string& id) {
   return std::get<PointValue>(*c.find(id)->evaluation.value).point;
 }
@@ -74,13 +91,10 @@ TEST(Animation, ClosedFormsOfBothModes) {
 }
 
 TEST(Animation, GluedPointFollowsSpeedAndSampleTimesAndReversesAtTheEnds) {
-  Construction c;
-  circle_scene(c);
-  InteractionLayer layer(c);
-  Rig rig(layer);
-  rig.start();
-  rig.select("P");
-  rig.press("sys:animate");
+  AnimatedCircle a;
+  Construction& c = a.c;
+  InteractionLayer& layer = a.layer;
+  Rig& rig = a.rig;
   const auto starts = events_of(rig.last, "animation");
   ASSERT_EQ(starts.size(), 1u) << last_status(rig.last);
   const auto& start = starts[0].data;
@@ -129,16 +143,15 @@ TEST(Animation, GluedPointFollowsSpeedAndSampleTimesAndReversesAtTheEnds) {
 }
 
 TEST(Animation, AWholeRunIsOneUndoStep) {
-  Construction c;
-  circle_scene(c);
-  InteractionLayer layer(c);
-  Rig rig(layer);
-  rig.start();
-  const std::string before = state_hash(c);
-  const Vec3 p_before = position(c, "P");
-  const std::size_t undo_before = c.undo_position();
-  rig.select("P");
-  rig.press("sys:animate");
+  Construction fresh;
+  circle_scene(fresh);
+  const std::string before = state_hash(fresh);
+  const Vec3 p_before = position(fresh, "P");
+  const std::size_t undo_before = fresh.undo_position();
+  AnimatedCircle a;
+  Construction& c = a.c;
+  InteractionLayer& layer = a.layer;
+  Rig& rig = a.rig;
   for (int i = 0; i < 200; ++i) rig.pen(rig.away(), false);
   EXPECT_EQ(c.undo_position(), undo_before + 1);
   EXPECT_GT((position(c, "P") - p_before).norm(), 1e-3);
@@ -162,21 +175,17 @@ TEST(Animation, AWholeRunIsOneUndoStep) {
 }
 
 TEST(Animation, SamplesAndCommandsReplayBitExact) {
-  Construction c;
-  circle_scene(c);
-  InteractionLayer layer(c);
-  Rig rig(layer);
-  rig.start();
-  rig.select("P");
-  rig.press("sys:animate");
+  AnimatedCircle a;
+  Construction& c = a.c;
+  InteractionLayer& layer = a.layer;
+  Rig& rig = a.rig;
   for (int i = 0; i < 300; ++i) rig.pen(rig.away(), false);
   rig.press("sys:animate");  // stop
   ASSERT_FALSE(layer.view(0).animating);
   ASSERT_GT(run_sets(rig.log, "anim0:1").size(), 290u);
   // The samples through a fresh layer: the same commands, events and hashes.
   Construction c2;
-  circle_scene(c2);
-  InteractionLayer layer2(c2);
+  InteractionLayer layer2(with_circle(c2));
   LayerOutput again;
   for (const auto& s : rig.samples) again.append(layer2.feed(s));
   EXPECT_EQ(dump(again), dump(rig.log));
@@ -234,13 +243,8 @@ TEST(Animation, SliderRunsOnceThroughItsRangeAndStops) {
 }
 
 TEST(Animation, ProcessMetricsCountARunAsOneEditAndOneAnimation) {
-  Construction c;
-  circle_scene(c);
-  InteractionLayer layer(c);
-  Rig rig(layer);
-  rig.start();
-  rig.select("P");
-  rig.press("sys:animate");
+  AnimatedCircle a;
+  Rig& rig = a.rig;
   for (int i = 0; i < 100; ++i) rig.pen(rig.away(), false);
   rig.press("sys:animate");
   rig.press("sys:animate");  // a second run
