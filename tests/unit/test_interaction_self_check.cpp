@@ -52,6 +52,11 @@ TEST(InteractionSelfCheck, RequestsAreCountedLimitedAndAnswersShown) {
   EXPECT_EQ(last_status(shown), "Check 1: 1 of 2 tasks done (1 checks left)");
   EXPECT_EQ(layer.view(0).help, "tangent: not yet - this is the normal at P");
   EXPECT_TRUE(shown.commands.empty());
+  // The pen resting on Check keeps the hint; another widget shows its own help.
+  rig.pen(*rig.widget_tip("sys:check"), false);
+  EXPECT_EQ(layer.view(0).help, "tangent: not yet - this is the normal at P");
+  rig.hover("sys:undo");
+  EXPECT_NE(layer.view(0).help.find("Undo"), std::string::npos);
 
   const LayerOutput failed = layer.answer_check(0, rig.t, J{{"n", 1}, {"graded", false}, {"error", "too large"}});
   EXPECT_EQ(last_status(failed), "Check 1: not graded: too large (1 checks left)");

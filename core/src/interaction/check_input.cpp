@@ -2,6 +2,8 @@
 // end that can grade (the classroom's room) answers through answer_check,
 // whose "check" event and status line show per task done / not yet and the
 // diagnosis note as a hint. The layer itself grades nothing.
+#include <algorithm>
+
 #include "interaction/layer_impl.h"
 
 namespace c3d::interaction {
@@ -61,11 +63,14 @@ LayerOutput InteractionLayer::answer_check(int64_t user, double t, const nlohman
     data["left"] = std::max<int64_t>(0, m.opt.max_checks - u.checks);
     text += " (" + std::to_string(std::max<int64_t>(0, m.opt.max_checks - u.checks)) + " checks left)";
   }
-  // The hints take the help area until the pen hovers another widget.
+  // The hints take the help area until the pen hovers another widget (the
+  // pen resting on Check keeps them).
   u.help = hints.empty() ? text : hints;
-  u.hovered.clear();
   m.emit(out, t, "check", std::move(data));
-  m.emit(out, t, "hover", {{"user", user}, {"widget", nullptr}, {"help", u.help}});
+  m.emit(out, t, "hover",
+         {{"user", user},
+          {"widget", u.hovered.empty() ? ordered_json(nullptr) : ordered_json(u.hovered)},
+          {"help", u.help}});
   m.set_status(out, t, u, text, false);
   return out;
 }
