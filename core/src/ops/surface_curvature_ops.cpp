@@ -3,6 +3,8 @@
 // directions, all from the exact principal curvatures.
 #include <limits>
 
+#include "c3d/core/errors.h"
+
 #include "c3d/core/build_inputs.h"
 #include "c3d/core/dupin_indicatrix_curve.h"
 #include "c3d/core/surface_curvature_tools.h"
@@ -43,8 +45,15 @@ Value build_normal_section(const BuildInputs& in) {
   for (const Value& part : parts) {
     const CurvePtr c = as_curve(part);
     if (!c) continue;
-    const double dist = (c->nearest_point(j.p) - j.p).norm();
-    if (dist < best_d) best_d = dist, best = c;
+    try {
+      const double dist = (c->nearest_point(j.p) - j.p).norm();
+      // A part whose ends cannot be refined onto both surfaces (OCCT's seed
+      // ending at a seam) could not be shown or printed: not a candidate.
+      (void)c->point(c->first_parameter());
+      (void)c->point(c->last_parameter());
+      if (dist < best_d) best_d = dist, best = c;
+    } catch (const Undefined&) {
+    }
   }
   BBox box;
   box.add(j.p);
