@@ -268,7 +268,9 @@ TEST(NormalSection, CurvatureIsEulersNormalCurvatureOnASphere) {
 TEST(NormalSection, CurvatureIsEulersNormalCurvatureOnATorus) {
   Scene s(kTorus);
   glue(s, "Po", "torus", Vec3(kR + kr, 0.3, 0.2));
-  glue(s, "Pi", "torus", Vec3(kR - kr, -0.2, 0.3));
+  // Inside, where OpenCASCADE's section parts can all be refined (elsewhere
+  // some are not: see NormalSection.UndefinedWhereNoPartThroughThePointCanBeRefined).
+  glue(s, "Pi", "torus", Vec3(-1.4, -1.4, -0.5));
   expect_euler_on_sections(s, "torus", "Po", 1e-8);
   expect_euler_on_sections(s, "torus", "Pi", 1e-8);
 }
@@ -293,6 +295,21 @@ TEST(NormalSection, PassesThroughThePointInItsPlane) {
     const double t = c.first_parameter() + (c.last_parameter() - c.first_parameter()) * k / 8;
     EXPECT_NEAR((c.point(t) - s.point("P")).dot(plane_normal), 0.0, 1e-9);
   }
+}
+
+// On the inside of the torus near (0.2, 2, 0.3), OpenCASCADE's section by
+// the normal plane along dir1 has parts whose ends cannot be refined onto
+// both surfaces; such parts are skipped (printing them crashed `c3d eval`),
+// so the section is undefined with the reason instead.
+TEST(NormalSection, UndefinedWhereNoPartThroughThePointCanBeRefined) {
+  Scene s(kTorus);
+  glue(s, "P", "torus", Vec3(0.2, 2, 0.3));
+  const PrincipalCurvatures pc = compute_principal_curvatures(jet_near(s, "torus", s.point("P")));
+  add_direction(s, "dir", "P", pc, 0.05);
+  add_tool(s, "normal_section", "ns", "torus", "P", {{"direction", "dir"}});
+  EXPECT_FALSE(s.defined("ns"));
+  EXPECT_NE(s.reason("ns").find("no part through 'P'"), std::string::npos) << s.reason("ns");
+  EXPECT_NO_THROW(construction_to_text(s.c));
 }
 
 TEST(NormalSection, RejectsADirectionThatIsNotTangent) {
@@ -394,7 +411,7 @@ TEST(SurfaceCurvatureAccuracy, WorstErrorsAgainstTheClosedForms) {
     Vec3 near;
   };
   const std::vector<Where> points = {{"S", Vec3(1, 1, 7)},           {"torus", Vec3(kR + kr, 0.3, 0.2)},
-                                     {"torus", Vec3(kR - kr, -0.2, 0.3)}, {"torus", Vec3(-0.5, 3.9, 0.4)},
+                                     {"torus", Vec3(-1.4, -1.4, -0.5)}, {"torus", Vec3(-0.5, 3.9, 0.4)},
                                      {"s", Vec3(0.2, -0.3, -0.06)},  {"s", Vec3(-0.6, 0.4, -0.24)}};
   double euler = 0, paraboloid = 0, conic = 0, asymptotic = 0;
   int n = 0;
