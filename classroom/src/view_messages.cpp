@@ -20,6 +20,7 @@ const char* widget_type_name(interaction::WidgetType t) {
     case interaction::WidgetType::OpButton: return "op";
     case interaction::WidgetType::SystemButton: return "system";
     case interaction::WidgetType::Slider: return "slider";
+    case interaction::WidgetType::ToolDefine: return "tool";
   }
   return "";
 }

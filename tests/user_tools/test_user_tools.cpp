@@ -151,10 +151,10 @@ TEST(UserTools, StepsFormNestedToolsAndSeveralOutputs) {
   const auto out = s.apply(R"({"op": "center_and_plane", "id": "T", "A": "D", "B": "E", "C": "F", "color": "#ff0000"})");
   EXPECT_EQ(out.id, "T_O");
   expect_near(s.vec("T_O", "point"), circumcenter({1, 1, 0}, {4, 2, 0}, {2, 5, 2}), 1e-9);
-  expect_near(s.vec("T_abc", "normal").cwiseAbs(), Vec3(4, -5, 9).normalized().cwiseAbs(), 1e-12);
+  expect_near(s.vec("T_abc", "normal").cwiseAbs(), Vec3(2, -6, 11).normalized().cwiseAbs(), 1e-12);
   EXPECT_TRUE(s.c.find("T_abc")->definition.attributes.visible);
   EXPECT_FALSE(s.c.find("T_b1")->definition.attributes.visible);
-  EXPECT_EQ(s.c.find("T_b1_m")->definition.attributes.color, "#ff0000");
+  EXPECT_EQ(s.c.find("T_b1_m")->definition.attributes.color.value_or(""), "#ff0000");
   // The single-output tool applied directly: the output has the application's id.
   s.apply(R"({"op": "bisector", "id": "bis", "P": "D", "Q": "E"})");
   expect_near(s.vec("bis", "point"), Vec3(2.5, 1.5, 0), 1e-12);
