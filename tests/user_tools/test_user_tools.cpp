@@ -16,15 +16,11 @@ namespace {
 
 using test::Scene;
 
-/// Circumcentre of a, b, c (solved independently of the kernel).
-Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = (b - a).cross(c - a);
-  Eigen::Matrix3d m;
-  m.row(0) = 2 * (b - a).transpose();
-  m.row(1) = 2 * (c - a).transpose();
-  m.row(2) = n.transpose();
-  return m.colPivHouseholderQr().solve(
-      Vec3(b.squaredNorm() - a.squaredNorm(), c.squaredNorm() - a.squaredNorm(), n.dot(a)));
+/// Circumcentre of p, q, r by the closed form with a = p - r, b = q - r:
+/// r + ((|a|^2 b - |b|^2 a) x (a x b)) / (2 |a x b|^2).
+Vec3 circumcenter(const Vec3& p, const Vec3& q, const Vec3& r) {
+  const Vec3 a = p - r, b = q - r, n = a.cross(b);
+  return r + (a.squaredNorm() * b - b.squaredNorm() * a).cross(n) / (2 * n.squaredNorm());
 }
 
 // The circumcentre of A, B, C as two symmetry planes cut with the plane ABC,
