@@ -198,10 +198,11 @@ TEST(UserTools, BadDefinitionsAreRejectedAndNothingChanges) {
 
 TEST(UserTools, BadApplicationsAreRejectedAndNothingIsMade) {
   Scene s(kCircumcenterScene);
-  expect_rejected(s, R"({"op": "circumcenter", "inputs": ["D", "E"]})", "takes 'inputs': a list of 3 ids");
-  expect_rejected(s, R"({"op": "circumcenter", "inputs": ["D", "E", "sab"]})",
-                  "input 3 (C): 'sab' is a plane, expected a point");
-  expect_rejected(s, R"({"op": "circumcenter", "inputs": ["D", "E", "nobody"]})", "no object has the id 'nobody'");
+  expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E"})",
+                  "tool 'circumcenter': missing field 'C' (op 'circumcenter') (its inputs: A (a point), B (a point), C (a point))");
+  expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E", "C": "sab"})",
+                  "field 'C': 'sab' is a plane, expected a point");
+  expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E", "C": "nobody"})", "no object has the id 'nobody'");
   expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E", "C": "F", "through": ["D"]})", "unknown field 'through'");
   // A derived id that is taken: the steps made before it are taken back too.
   s.apply(R"({"op": "point", "id": "K_axis", "at": [0, 0, 5]})");

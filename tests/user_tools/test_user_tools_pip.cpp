@@ -10,7 +10,7 @@
 namespace c3d::interaction {
 namespace {
 
-using iitest::Rig;
+using itest::Rig;
 
 void build_midpoint_scene(Construction& c) {
   itest::add_point(c, "A", Vec3(0, 0, 0));
