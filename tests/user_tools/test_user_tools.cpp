@@ -16,15 +16,11 @@ namespace {
 
 using test::Scene;
 
-/// Circumcentre of a, b, c (solved independently of the kernel).
-Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = (b - a).cross(c - a);
-  Eigen::Matrix3d m;
-  m.row(0) = 2 * (b - a).transpose();
-  m.row(1) = 2 * (c - a).transpose();
-  m.row(2) = n.transpose();
-  return m.colPivHouseholderQr().solve(
-      Vec3(b.squaredNorm() - a.squaredNorm(), c.squaredNorm() - a.squaredNorm(), n.dot(a)));
+/// Circumcentre of p, q, r by the closed form with a = p - r, b = q - r:
+/// r + ((|a|^2 b - |b|^2 a) x (a x b)) / (2 |a x b|^2).
+Vec3 circumcenter(const Vec3& p, const Vec3& q, const Vec3& r) {
+  const Vec3 a = p - r, b = q - r, n = a.cross(b);
+  return r + (a.squaredNorm() * b - b.squaredNorm() * a).cross(n) / (2 * n.squaredNorm());
 }
 
 // The circumcentre of A, B, C as two symmetry planes cut with the plane ABC,
@@ -151,10 +147,10 @@ TEST(UserTools, StepsFormNestedToolsAndSeveralOutputs) {
   const auto out = s.apply(R"({"op": "center_and_plane", "id": "T", "A": "D", "B": "E", "C": "F", "color": "#ff0000"})");
   EXPECT_EQ(out.id, "T_O");
   expect_near(s.vec("T_O", "point"), circumcenter({1, 1, 0}, {4, 2, 0}, {2, 5, 2}), 1e-9);
-  expect_near(s.vec("T_abc", "normal").cwiseAbs(), Vec3(4, -5, 9).normalized().cwiseAbs(), 1e-12);
+  expect_near(s.vec("T_abc", "normal").cwiseAbs(), Vec3(2, -6, 11).normalized().cwiseAbs(), 1e-12);
   EXPECT_TRUE(s.c.find("T_abc")->definition.attributes.visible);
   EXPECT_FALSE(s.c.find("T_b1")->definition.attributes.visible);
-  EXPECT_EQ(s.c.find("T_b1_m")->definition.attributes.color, "#ff0000");
+  EXPECT_EQ(s.c.find("T_b1_m")->definition.attributes.color.value_or(""), "#ff0000");
   // The single-output tool applied directly: the output has the application's id.
   s.apply(R"({"op": "bisector", "id": "bis", "P": "D", "Q": "E"})");
   expect_near(s.vec("bis", "point"), Vec3(2.5, 1.5, 0), 1e-12);
@@ -202,10 +198,11 @@ TEST(UserTools, BadDefinitionsAreRejectedAndNothingChanges) {
 
 TEST(UserTools, BadApplicationsAreRejectedAndNothingIsMade) {
   Scene s(kCircumcenterScene);
-  expect_rejected(s, R"({"op": "circumcenter", "inputs": ["D", "E"]})", "takes 'inputs': a list of 3 ids");
-  expect_rejected(s, R"({"op": "circumcenter", "inputs": ["D", "E", "sab"]})",
-                  "input 3 (C): 'sab' is a plane, expected a point");
-  expect_rejected(s, R"({"op": "circumcenter", "inputs": ["D", "E", "nobody"]})", "no object has the id 'nobody'");
+  expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E"})",
+                  "tool 'circumcenter': missing field 'C' (op 'circumcenter') (its inputs: A (a point), B (a point), C (a point))");
+  expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E", "C": "sab"})",
+                  "field 'C': 'sab' is a plane, expected a point");
+  expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E", "C": "nobody"})", "no object has the id 'nobody'");
   expect_rejected(s, R"({"op": "circumcenter", "A": "D", "B": "E", "C": "F", "through": ["D"]})", "unknown field 'through'");
   // A derived id that is taken: the steps made before it are taken back too.
   s.apply(R"({"op": "point", "id": "K_axis", "at": [0, 0, 5]})");
