@@ -5,6 +5,7 @@
 // degenerate trace, dragging, undo/redo, replays and checkpoints.
 #include <cmath>
 
+#include <Geom_Curve.hxx>
 #include <gtest/gtest.h>
 
 #include "c3d/core/construction_snapshot.h"
@@ -262,4 +263,20 @@ TEST(Locus, AnAngleDriverRunsItsRangeInDegrees) {
     EXPECT_NEAR(q.curvature, 0.8, 1e-7);
     EXPECT_NEAR(q.torsion, 0.4, 1e-6);
   }
+}
+
+TEST(Locus, ItsOpenCascadeCurveForDisplayAndExportFollowsItAlsoWhenClosed) {
+  // A closed locus once failed here: OCCT's periodic interpolation takes one
+  // parameter more than points.
+  Scene s(kMidpointCircle);
+  const auto occt = c3d::as_curve(s.value_of("L"))->to_occt();
+  ASSERT_FALSE(occt.IsNull());
+  const double a = occt->FirstParameter(), b = occt->LastParameter();
+  double worst = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const gp_Pnt p = occt->Value(a + (b - a) * i / 200);
+    worst = std::max(worst, std::abs(std::hypot(p.X() - 0.5, p.Y() - 0.5) - 1) + std::abs(p.Z() - 0.25));
+  }
+  EXPECT_LT(worst, 1e-5);
+  std::printf("OCCT form of the midpoint circle: largest distance from the circle %.3g\n", worst);
 }

@@ -66,7 +66,9 @@ opencascade::handle<Geom_Curve> LocusCurve::to_occt() const {
     constexpr int kPerPiece = 8;
     const int n = static_cast<int>(pieces_.size()) * kPerPiece + (periodic_ ? 0 : 1);
     opencascade::handle<TColgp_HArray1OfPnt> pts = new TColgp_HArray1OfPnt(1, n);
-    opencascade::handle<TColStd_HArray1OfReal> ts = new TColStd_HArray1OfReal(1, n);
+    // A periodic interpolation takes one parameter more than points: the
+    // parameter where the curve closes.
+    opencascade::handle<TColStd_HArray1OfReal> ts = new TColStd_HArray1OfReal(1, n + (periodic_ ? 1 : 0));
     int k = 1;
     for (const auto& p : pieces_)
       for (int i = 0; i < kPerPiece; ++i, ++k) {
@@ -74,10 +76,8 @@ opencascade::handle<Geom_Curve> LocusCurve::to_occt() const {
         pts->SetValue(k, to_gp_pnt(point(t)));
         ts->SetValue(k, t);
       }
-    if (!periodic_) {
-      pts->SetValue(n, to_gp_pnt(pieces_.back().nodes.back()));
-      ts->SetValue(n, pieces_.back().b);
-    }
+    if (!periodic_) pts->SetValue(n, to_gp_pnt(pieces_.back().nodes.back()));
+    ts->SetValue(ts->Upper(), pieces_.back().b);
     try {
       GeomAPI_Interpolate fit(pts, ts, periodic_, 1e-12);
       fit.Perform();
