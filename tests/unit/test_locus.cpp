@@ -280,3 +280,22 @@ TEST(Locus, ItsOpenCascadeCurveForDisplayAndExportFollowsItAlsoWhenClosed) {
   EXPECT_LT(worst, 1e-5);
   std::printf("OCCT form of the midpoint circle: largest distance from the circle %.3g\n", worst);
 }
+
+TEST(Locus, IntersectsLikeAnyCurve) {
+  // The plane x = 0.5 through the traced circle's centre meets it at
+  // (0.5, 0.5 +- 1, 0.25).
+  Scene s(std::string(kMidpointCircle) + R"(
+{"op":"point","id":"E1","at":[0.5,0,0]}
+{"op":"point","id":"E2","at":[0.5,1,0]}
+{"op":"point","id":"E3","at":[0.5,0,1]}
+{"op":"plane","id":"E","through":["E1","E2","E3"]}
+{"op":"intersect","id":"I0","of":["L","E"]}
+{"op":"intersect","id":"I1","of":["L","E"],"index":1}
+)");
+  ASSERT_TRUE(s.defined("I0")) << s.reason("I0");
+  ASSERT_TRUE(s.defined("I1")) << s.reason("I1");
+  Vec3 a = s.point("I0"), b = s.point("I1");
+  if (a.y() > b.y()) std::swap(a, b);
+  EXPECT_VEC_NEAR(a, Vec3(0.5, -0.5, 0.25), 1e-9);
+  EXPECT_VEC_NEAR(b, Vec3(0.5, 1.5, 0.25), 1e-9);
+}
