@@ -1,7 +1,7 @@
 // Loci (`locus`, `locus_surface`) against closed forms: the midpoint of a
 // fixed point and a point on a circle traces a circle of half the radius; the
-// centre of curvature of a helix traces a helix; a circle carried along a line
-// sweeps a cylinder. Also: parts where the traced point is undefined, the
+// centre of curvature of a helix traces a helix; a point of a rolling
+// construction traces a cycloid; a circle carried along a line sweeps a cylinder. Also: parts where the traced point is undefined, the
 // degenerate trace, dragging, undo/redo, replays and checkpoints.
 #include <cmath>
 
@@ -99,6 +99,88 @@ TEST(Locus, CentreOfCurvatureOfAHelixTracesAHelixWithKnownCurvatureAndTorsion) {
   EXPECT_LT(worst_tau, 1e-5);
   std::printf("helix centre: position error %.3g, curvature error %.3g, torsion error %.3g\n",
               worst_pos, worst_k, worst_tau);
+}
+
+// Rolling without rotation ops: the end P of a helix of radius r = 2 about
+// the -z axis, started at (0, -r, 0) with c = r, is (-r sin a, -r cos a, -r a)
+// while its angle a runs. Its height gives the distance rolled, s = r a: the
+// plane z = -s through P meets the line along (1, 0, -1) at (s, 0, -s), and the
+// plane x = s through that point meets the line y = r of the xy plane at
+// C = (s, r, 0). P dropped onto the xy plane is (-r sin a, -r cos a, 0), and
+// the midpoint of it and C is the cycloid of rolling radius R = r/2:
+// (R (a - sin a), R (1 - cos a), 0), curvature 1 / (4 R |sin(a/2)|), torsion 0.
+const char* const kRollingCycloid = R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"X1","at":[1,0,0]}
+{"op":"point","id":"Y1","at":[0,1,0]}
+{"op":"line","id":"g","through":["O","X1"]}
+{"op":"plane","id":"ground","through":["O","X1","Y1"]}
+{"op":"point","id":"Zm","at":[0,0,-1]}
+{"op":"line","id":"ax","through":["O","Zm"]}
+{"op":"point","id":"S","at":[0,-2,0]}
+{"op":"helix","id":"h","axis":"ax","point":"S","parameter":2,"angle":720}
+{"op":"point_on","id":"P","object":"h","t":1e6}
+{"op":"plane_normal_to_line","id":"lev","line":"ax","point":"P"}
+{"op":"point","id":"D","at":[1,0,-1]}
+{"op":"line","id":"diag","through":["O","D"]}
+{"op":"intersect","id":"E","of":["lev","diag"]}
+{"op":"plane_normal_to_line","id":"nT","line":"g","point":"E"}
+{"op":"point","id":"R1","at":[0,2,0]}
+{"op":"point","id":"R2","at":[1,2,0]}
+{"op":"line","id":"top","through":["R1","R2"]}
+{"op":"intersect","id":"C","of":["nT","top"]}
+{"op":"line_normal_to_plane","id":"drop","plane":"ground","point":"P"}
+{"op":"intersect","id":"Pg","of":["drop","ground"]}
+{"op":"midpoint","id":"M","of":["C","Pg"]}
+{"op":"locus","id":"L","point":"M","driver":"h","range":[10,710]}
+)";
+
+TEST(Locus, APointOfARollingConstructionTracesACycloid) {
+  Scene s(kRollingCycloid);
+  ASSERT_TRUE(s.defined("L")) << s.reason("L");
+  const double R = 1;
+  const auto cycloid = [R](double a) { return Vec3(R * (a - std::sin(a)), R * (1 - std::cos(a)), 0); };
+  const double a0 = 10 * M_PI / 180, a1 = 710 * M_PI / 180;
+  EXPECT_VEC_NEAR(s.vec("L", "start"), cycloid(a0), 1e-9);
+  EXPECT_VEC_NEAR(s.vec("L", "end"), cycloid(a1), 1e-9);
+  // Length of an arch between a0 and a1: 8 R over each whole arch, less the
+  // ends' 4 R (1 - cos(a/2)) pieces.
+  const double cut = 4 * R * (1 - std::cos(a0 / 2));
+  const double length_error = std::abs(s.num("L", "length") - (16 * R - 2 * cut));
+  EXPECT_LT(length_error, 1e-7);
+  // Twelve probes on each arch, from 30 to 330 degrees past its cusp.
+  double worst_pos = 0, worst_k = 0, worst_tau = 0;
+  for (int arch = 0; arch < 2; ++arch)
+    for (int i = 0; i < 12; ++i) {
+      const double deg = 360 * arch + 30 + 300 * (i + 0.37) / 12, a = deg * M_PI / 180;
+      const LocusProbe q = probe(s, "L", deg);
+      worst_pos = std::max(worst_pos, (q.point - cycloid(a)).norm());
+      const double kappa = 1 / (4 * R * std::abs(std::sin(a / 2)));
+      worst_k = std::max(worst_k, std::abs(q.curvature - kappa) / kappa);
+      worst_tau = std::max(worst_tau, std::abs(q.torsion));
+    }
+  EXPECT_LT(worst_pos, 1e-7);
+  EXPECT_LT(worst_k, 1e-6);
+  EXPECT_LT(worst_tau, 1e-5);
+  std::printf("rolling cycloid: position error %.3g, relative curvature error %.3g, torsion %.3g, "
+              "length error %.3g\n", worst_pos, worst_k, worst_tau, length_error);
+  // Towards the cusp at 360 degrees the speed vanishes like |sin(a/2)| and
+  // the curvature grows like its inverse. The glued points stay on the
+  // cycloid; the curvature ops locate a point by its nearest parameter, which
+  // close to the cusp can settle on the other side of it (the two sides touch
+  // to second order), and then reject the point as off the curve.
+  for (double off : {20.0, 10.0, 5.0, 2.0, 1.0, 0.1}) {
+    const double deg = 360 - off, a = deg * M_PI / 180;
+    const double kappa = 1 / (4 * R * std::abs(std::sin(a / 2)));
+    try {
+      const LocusProbe q = probe(s, "L", deg);
+      EXPECT_LT((q.point - cycloid(a)).norm(), 1e-7) << off;
+      std::printf("rolling cycloid %g degrees before the cusp: curvature %.6g, relative error %.3g\n", off,
+                  q.curvature, std::abs(q.curvature - kappa) / kappa);
+    } catch (const c3d::CommandError& e) {
+      std::printf("rolling cycloid %g degrees before the cusp: %s\n", off, e.what());
+    }
+  }
 }
 
 TEST(Locus, PartsWhereTheTracedPointIsUndefinedAreSeparate) {
