@@ -153,9 +153,9 @@ TEST(ClassroomSelfCheck, CheckAnswersPerTaskWithHintsWithinTheExercisesLimit) {
   EXPECT_EQ(client->last_user(0)["status"], "Check: no checks left (2 of 2 used)");
 
   // The journal holds both requests and both answers; the grader counts the checks.
-  room->flush_journal();
+  classroom.close();
   std::size_t requests = 0, answers = 0;
-  journal::SqliteJournalReader reader(classroom.room_journal(created.room));
+  journal::SqliteJournalReader reader(*classroom.journal_path(created.room));
   reader.for_each(0, [&](std::size_t, const journal::Record& r) {
     if (const auto* e = std::get_if<journal::EventRecord>(&r)) {
       requests += e->key == "check_request";
@@ -166,12 +166,11 @@ TEST(ClassroomSelfCheck, CheckAnswersPerTaskWithHintsWithinTheExercisesLimit) {
   EXPECT_EQ(requests, 2u);
   EXPECT_EQ(answers, 2u);
   const auto prepared = grader::prepare_exercise(grader::load_exercise(exercise));
-  const auto graded = grader::grade_session(prepared, classroom.room_journal(created.room));
+  const auto graded = grader::grade_session(prepared, *classroom.journal_path(created.room));
   ASSERT_TRUE(graded.graded) << graded.error;
   ASSERT_EQ(graded.process.users.size(), 1u);
   EXPECT_EQ(graded.process.users[0].checks, 2u);
   EXPECT_EQ(grader::process_to_json(graded.process)["users"][0]["checks"], 2);
-  classroom.close();
 }
 
 TEST(ClassroomSelfCheck, AnExerciseWithoutSelfCheckOffersNone) {
