@@ -10,6 +10,30 @@ namespace {
 using namespace c3d;
 using namespace c3d::itest;
 
+TEST(InteractionSelfCheck, TheFirstTwelveSystemButtonsStayWhereRecordedSessionsPressThem) {
+  // Six rows of two over the system column, as before Animate, Run once and Check existed.
+  using G = PanelGeometry;
+  const PipLayout layout;
+  std::vector<Widget> system;
+  for (const Widget& w : layout.widgets(0, std::nullopt))
+    if (w.type == WidgetType::SystemButton) system.push_back(w);
+  ASSERT_EQ(system.size(), 15u);
+  const double sw = (G::kSystem.x1 - G::kSystem.x0) / 2, sh = (G::kSystem.y1 - G::kSystem.y0) / 6;
+  for (int i = 0; i < 12; ++i) {
+    const Rect& r = system[i].rect;
+    EXPECT_DOUBLE_EQ(r.x0, G::kSystem.x0 + (i % 2) * sw) << system[i].name;
+    EXPECT_DOUBLE_EQ(r.y1, G::kSystem.y1 - (i / 2) * sh) << system[i].name;
+    EXPECT_DOUBLE_EQ(r.y0, G::kSystem.y1 - (i / 2 + 1) * sh) << system[i].name;
+  }
+  const std::vector<std::string> late = {"sys:animate", "sys:animate_once", "sys:check"};
+  for (int i = 12; i < 15; ++i) {
+    EXPECT_EQ(system[i].name, late[i - 12]);
+    EXPECT_GE(system[i].rect.x0, G::kStatus.x1 - 1e-12);  // beside the status line, not over it
+    EXPECT_LE(system[i].rect.x1, G::kActions.x1 + 1e-12);
+    EXPECT_EQ(system[i].rect.y0, G::kActions.y0);
+  }
+}
+
 TEST(InteractionSelfCheck, WithoutTheExercisesPermissionCheckIsAnError) {
   Construction c;
   InteractionLayer layer(c);

@@ -154,14 +154,18 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
     w.label = std::string(menu_name(visible[i]));
     out.push_back(std::move(w));
   }
-  // System buttons: two columns, top to bottom, left to right within a row.
-  const Rect sys = G::kSystem;
-  const int sys_rows = (kSystemButtonCount + G::kSystemColumns - 1) / G::kSystemColumns;
+  // System buttons: the first twelve in two columns, top to bottom, left to
+  // right within a row; the others in a row at the status line's right end.
+  const Rect sys = G::kSystem, act = G::kActions;
+  const int sys_rows = (G::kColumnButtons + G::kSystemColumns - 1) / G::kSystemColumns;
   const double sw = (sys.x1 - sys.x0) / G::kSystemColumns, sh = (sys.y1 - sys.y0) / sys_rows;
+  const double aw = (act.x1 - act.x0) / (kSystemButtonCount - G::kColumnButtons);
   for (int i = 0; i < kSystemButtonCount; ++i) {
-    const int r = i / G::kSystemColumns, c = i % G::kSystemColumns;
-    Widget w{WidgetType::SystemButton, std::string("sys:") + kSystem[i].name,
-             {sys.x0 + c * sw, sys.y1 - (r + 1) * sh, sys.x0 + (c + 1) * sw, sys.y1 - r * sh}};
+    const int r = i / G::kSystemColumns, c = i % G::kSystemColumns, k = i - G::kColumnButtons;
+    const Rect rect = i < G::kColumnButtons
+                          ? Rect{sys.x0 + c * sw, sys.y1 - (r + 1) * sh, sys.x0 + (c + 1) * sw, sys.y1 - r * sh}
+                          : Rect{act.x0 + k * aw, act.y0, act.x0 + (k + 1) * aw, act.y1};
+    Widget w{WidgetType::SystemButton, std::string("sys:") + kSystem[i].name, rect};
     w.system = kSystem[i].button;
     w.label = kSystem[i].label;
     out.push_back(std::move(w));

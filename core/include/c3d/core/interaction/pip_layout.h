@@ -14,9 +14,13 @@
 //              | 4 columns; the Transform menu's sliders | but |
 //              | in its two bottom rows                  | tons|
 //      -0.09   +-----------------------------------------+-----+
-//              | status line                                   |
-//      -0.12   +-----------------------------------------------+
-//            x = -0.17                                  0.11  0.17
+//              | status line                  | Animate|Once|Check|
+//      -0.12   +------------------------------+----------------+
+//            x = -0.17                       0.02       0.11  0.17
+//
+// The system column keeps the twelve buttons it has always had where they
+// were (recorded sessions press them there); the later ones (Animate, Run
+// once, Check) sit at the status line's right end.
 //
 // Widget names (used in UI events and by tests): "menu_left", "menu_right",
 // "tab:<menu>", "op:<operation>" (and "op:<operation>:<choice>" for a choice
@@ -47,7 +51,9 @@ struct PanelGeometry {
   static constexpr Rect kMenuBar{-0.17, 0.05, 0.11, 0.08};
   static constexpr Rect kWork{-0.17, -0.09, 0.11, 0.05};
   static constexpr Rect kSystem{0.11, -0.09, 0.17, 0.08};
-  static constexpr Rect kStatus{-0.17, -0.12, 0.17, -0.09};
+  static constexpr Rect kStatus{-0.17, -0.12, 0.02, -0.09};
+  static constexpr Rect kActions{0.02, -0.12, 0.17, -0.09};  // the system buttons after the column's twelve
+  static constexpr int kColumnButtons = 12;
   static constexpr int kVisibleMenus = 4;
   static constexpr int kWorkColumns = 4, kWorkRows = 5;
   static constexpr int kSystemColumns = 2;
