@@ -101,7 +101,12 @@ TEST(InteractionPip, EveryOperationHasAButtonInOneMenu) {
       const Rect& a = widgets[i].rect;
       EXPECT_GE(a.x0, -PanelGeometry::kHalfWidth - 1e-12);
       EXPECT_LE(a.x1, PanelGeometry::kHalfWidth + 1e-12);
-      EXPECT_GE(a.y0, PanelGeometry::kWork.y0 - 1e-12) << widgets[i].name;
+      // Only the system buttons after the column's twelve sit lower, beside the status line.
+      const bool beside_status = widgets[i].type == WidgetType::SystemButton && a.y1 <= PanelGeometry::kWork.y0 + 1e-12;
+      EXPECT_GE(a.y0, (beside_status ? PanelGeometry::kActions.y0 : PanelGeometry::kWork.y0) - 1e-12) << widgets[i].name;
+      if (beside_status) {
+        EXPECT_GE(a.x0, PanelGeometry::kStatus.x1 - 1e-12) << widgets[i].name;
+      }
       for (std::size_t j = i + 1; j < widgets.size(); ++j) {
         const Rect& b = widgets[j].rect;
         const bool overlap = a.x0 < b.x1 - 1e-12 && b.x0 < a.x1 - 1e-12 && a.y0 < b.y1 - 1e-12 &&
