@@ -90,6 +90,23 @@ TEST(Animation, ClosedFormsOfBothModes) {
   EXPECT_FALSE(parse_animation_mode("loop"));
 }
 
+TEST(Animation, SetsWithOneDragTokenAreOneUndoStepInTheLanguage) {
+  Construction c;
+  circle_scene(c);
+  const std::size_t before = c.undo_position();
+  const Vec3 p0 = position(c, "P");
+  for (double t : {0.5, 1.0, 1.5}) c.apply(json{{"op", "set"}, {"id", "P"}, {"t", t}, {"drag", "run"}});
+  EXPECT_EQ(c.undo_position(), before + 1);
+  EXPECT_LT((position(c, "P") - kR * Vec3(std::cos(1.5), std::sin(1.5), 0)).norm(), 1e-15);
+  c.apply(json{{"op", "set"}, {"id", "P"}, {"t", 2.0}, {"drag", "other"}});  // another run
+  EXPECT_EQ(c.undo_position(), before + 2);
+  c.apply(json{{"op", "undo"}});
+  c.apply(json{{"op", "undo"}});
+  EXPECT_EQ(position(c, "P"), p0);
+  EXPECT_THROW(c.apply(json{{"op", "set"}, {"id", "P"}, {"t", 1.0}, {"drag", ""}}), CommandError);
+  EXPECT_THROW(c.apply(json{{"op", "set"}, {"id", "P"}, {"drag", "run"}}), CommandError);  // nothing to set
+}
+
 TEST(Animation, GluedPointFollowsSpeedAndSampleTimesAndReversesAtTheEnds) {
   AnimatedCircle a;
   Construction& c = a.c;
