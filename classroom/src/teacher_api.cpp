@@ -61,13 +61,22 @@ Response create_room(ServerState& s, const Request& req) {
 Response journal_download(ServerState& s, const Request& req, const std::string& room) {
   const auto path = s.classroom->journal_path(room);
   if (!path) return error_response(req, http::status::not_found, "no room \"" + room + "\"");
-  if (auto r = s.classroom->find(room)) r->flush_journal();
+  const auto live = s.classroom->find(room);
+  if (live) live->flush_journal();
   // A consistent copy of a journal that is being written, WAL included.
   const std::string copy = (std::filesystem::temp_directory_path() /
                             ("c3d-class-" + make_token().substr(0, 16) + ".sqlite")).string();
   std::string bytes;
   try {
     journal::snapshot_journal(*path, copy);
+    if (live) {
+      // The copy of a room in class is closed under the class key (after a
+      // journal_resumed seam record), so that it verifies and grades as the
+      // room stood at the export; the room's own journal goes on.
+      journal::SqliteJournalOptions o;
+      o.key = s.classroom->key();
+      journal::SqliteJournalWriter::resume(copy, o)->close();
+    }
     std::ifstream in(copy, std::ios::binary);
     std::ostringstream all;
     all << in.rdbuf();

@@ -224,8 +224,20 @@ TEST(ClassroomServer, TheJournalDownloadsVerifiesUnderTheClassKeyAndTheTeacherWa
   EXPECT_EQ(reader.header().fields["exercise"], "two-cylinders");
   const std::string key = journal::read_key_file((data.path() / "class.key").string());
   const auto rep = journal::verify_journal(reader, journal::VerifyOptions{key});
-  EXPECT_TRUE(rep.intact) << rep.message;
+  EXPECT_TRUE(rep.intact && rep.closed) << rep.message;  // the export of a room in class is closed
   EXPECT_GE(rep.records, 14u);  // 10 given commands, the user, the keys and their samples
+  // ... so the grader with the class key takes it, while the room goes on.
+  c3d::test::TempDir graded;
+  const std::string result = (graded.path() / "grade.json").string();
+  const std::string cmd = std::string(C3D_GRADE_BINARY) + " " + two_cylinders_exercise() + " " + path +
+                          " --key-file " + (data.path() / "class.key").string() + " --require-signed --json " +
+                          result + " > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(json::parse(c3d::test::read_file(result))["sessions"][0]["verification"]["status"], "verified");
+  ann.send_json({{"t", 1.2}, {"key", "right"}, {"down", true}});
+  ann.send_json({{"ping", 2}});
+  EXPECT_TRUE(ann.read_until([](const json& x) { return x.value("type", "") == "pong"; }));
+  EXPECT_EQ(http_request(s.port(), http::verb::get, "/api/rooms", s.token()).json()[0]["commands"], 10);
   EXPECT_EQ(std::filesystem::status(data.path() / "class.key").permissions() & std::filesystem::perms::all,
             std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
 }
