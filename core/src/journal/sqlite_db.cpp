@@ -21,6 +21,10 @@ Db::Db(const std::string& path, int flags) {
                            ")",
                        code);
   }
+  // A journal being recorded is read at the same time (the classroom's live
+  // grading and exports): a connection that meets another's lock waits for it
+  // rather than failing, and a recorder never stops over a reader.
+  sqlite3_busy_timeout(db_, 5000);
 }
 
 Db::~Db() {

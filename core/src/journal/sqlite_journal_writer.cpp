@@ -1,5 +1,7 @@
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 #include <vector>
 
 #include "c3d/core/journal/journal_verify.h"
@@ -11,6 +13,27 @@
 #include "sqlite_schema.h"
 
 namespace c3d::journal {
+
+namespace {
+
+/// Rollback-journal mode needs the file to itself: while a reader (a live
+/// grading, an export) has it open, the switch is retried for up to two
+/// seconds; after that the journal stays in WAL mode, closed and complete
+/// (its WAL merged by the checkpoint before), which every reader takes.
+void leave_wal_mode(sqlite::Db& db) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      db.exec("PRAGMA journal_mode = DELETE");
+      return;
+    } catch (const JournalError& e) {
+      if ((e.code() & 0xff) != SQLITE_BUSY && (e.code() & 0xff) != SQLITE_LOCKED) throw;
+      if (attempt == 40) return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+}  // namespace
 
 using sqlite::Db;
 using sqlite::Stmt;
@@ -359,7 +382,7 @@ void SqliteJournalWriter::close() {
   if (ok) {
     // One self-contained file: the WAL merged, rollback-journal mode.
     m.db->exec("PRAGMA wal_checkpoint(TRUNCATE)");
-    m.db->exec("PRAGMA journal_mode = DELETE");
+    leave_wal_mode(*m.db);
   }
   m.db->close();
 }
