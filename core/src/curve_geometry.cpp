@@ -62,6 +62,25 @@ double CurveGeometry::normalize_parameter(double t) const {
   return std::clamp(t, a, b);
 }
 
+namespace {
+
+double nearest_on_side(const CurveGeometry& curve, double t, double span, const Vec3& q) {
+  // Golden-section search for the nearest point on [t, t + span] (span may be
+  // negative): the distance has one minimum there once t is a cusp or a
+  // maximum and span is a search sample's spacing.
+  constexpr double g = 0.6180339887498949;
+  double a = t, b = t + span;
+  const auto dist = [&](double u) { return (curve.point(curve.normalize_parameter(u)) - q).squaredNorm(); };
+  double c = b - g * (b - a), d = a + g * (b - a), fc = dist(c), fd = dist(d);
+  for (int it = 0; it < 80 && std::abs(b - a) > 1e-15 * std::max(1.0, std::abs(t)); ++it) {
+    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = dist(c);
+    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = dist(d);
+  }
+  return curve.normalize_parameter(0.5 * (a + b));
+}
+
+}  // namespace
+
 double CurveGeometry::nearest_parameter(const Vec3& q) const {
   const double a = first_parameter(), b = last_parameter();
   const int n = std::max(8, search_samples());
@@ -74,11 +93,27 @@ double CurveGeometry::nearest_parameter(const Vec3& q) const {
   // Newton on f(t) = (x(t) - q) . x'(t), bounded to the neighbouring samples.
   const double step_limit = (b - a) / n;
   double t = best_t;
+  bool bracketed = false;
+  double side_t = 0, side_d = 0;  // the side search's result, if it ran
   for (int it = 0; it < 40; ++it) {
     const CurveJet j = jet(t);
     const Vec3 r = j.p - q;
     const double f = r.dot(j.d1), df = j.d1.squaredNorm() + r.dot(j.d2);
-    if (!(df > 0)) break;
+    if (!(df > 0)) {
+      // Not a minimum of the distance: a maximum, or a cusp (the speed
+      // vanishes, and a sample can sit exactly on it), where Newton on f
+      // stalls. Search each side for its minimum once, keep the nearer one and
+      // let Newton polish it.
+      if (bracketed) break;
+      bracketed = true;
+      const double left = nearest_on_side(*this, t, -step_limit, q),
+                   right = nearest_on_side(*this, t, step_limit, q);
+      const double dl = (point(left) - q).squaredNorm(), dr = (point(right) - q).squaredNorm();
+      if (!(std::min(dl, dr) < r.squaredNorm())) break;
+      t = side_t = dl < dr ? left : right;
+      side_d = std::min(dl, dr);
+      continue;
+    }
     double dt = std::clamp(-f / df, -step_limit, step_limit);
     double next = normalize_parameter(t + dt);
     if ((point(next) - q).squaredNorm() > (j.p - q).squaredNorm() * (1 + 1e-15) + 1e-300) {
@@ -89,6 +124,8 @@ double CurveGeometry::nearest_parameter(const Vec3& q) const {
     t = next;
     if (converged) break;
   }
+  // Newton from the side search may fall back towards the cusp.
+  if (bracketed && (point(t) - q).squaredNorm() > side_d) return side_t;
   return t;
 }
 

@@ -165,21 +165,17 @@ TEST(Locus, APointOfARollingConstructionTracesACycloid) {
   std::printf("rolling cycloid: position error %.3g, relative curvature error %.3g, torsion %.3g, "
               "length error %.3g\n", worst_pos, worst_k, worst_tau, length_error);
   // Towards the cusp at 360 degrees the speed vanishes like |sin(a/2)| and
-  // the curvature grows like its inverse. The glued points stay on the
-  // cycloid; the curvature ops locate a point by its nearest parameter, which
-  // close to the cusp can settle on the other side of it (the two sides touch
-  // to second order), and then reject the point as off the curve.
+  // the curvature grows like its inverse, and so does its error relative to
+  // the speed. A search sample sits on the cusp: locating a point there must
+  // still find its own side.
   for (double off : {20.0, 10.0, 5.0, 2.0, 1.0, 0.1}) {
     const double deg = 360 - off, a = deg * M_PI / 180;
     const double kappa = 1 / (4 * R * std::abs(std::sin(a / 2)));
-    try {
-      const LocusProbe q = probe(s, "L", deg);
-      EXPECT_LT((q.point - cycloid(a)).norm(), 1e-7) << off;
-      std::printf("rolling cycloid %g degrees before the cusp: curvature %.6g, relative error %.3g\n", off,
-                  q.curvature, std::abs(q.curvature - kappa) / kappa);
-    } catch (const c3d::CommandError& e) {
-      std::printf("rolling cycloid %g degrees before the cusp: %s\n", off, e.what());
-    }
+    const LocusProbe q = probe(s, "L", deg);
+    EXPECT_LT((q.point - cycloid(a)).norm(), 1e-7) << off;
+    EXPECT_LT(std::abs(q.curvature - kappa) / kappa, 1e-5) << off;
+    std::printf("rolling cycloid %g degrees before the cusp: curvature %.6g, relative error %.3g\n", off,
+                q.curvature, std::abs(q.curvature - kappa) / kappa);
   }
 }
 
