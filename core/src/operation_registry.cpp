@@ -7,7 +7,6 @@
 namespace c3d {
 
 std::string_view menu_name(Menu m) {
-  if (m == kToolsMenu) return "Tools";
   switch (m) {
     case Menu::Points: return "Points";
     case Menu::TwoD: return "2D";
@@ -18,6 +17,7 @@ std::string_view menu_name(Menu m) {
     case Menu::Diffgeo: return "Diffgeo";
     case Menu::Measure: return "Measure";
     case Menu::Edit: return "Edit";
+    case Menu::Tools: return "Tools";
   }
   return "?";
 }

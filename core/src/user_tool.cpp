@@ -72,7 +72,7 @@ std::shared_ptr<const OperationSpec> operation_of(const UserTool& tool, const Op
   op->name = tool.name;
   op->title = tool.name;
   std::replace(op->title.begin(), op->title.end(), '_', ' ');
-  op->menu = kToolsMenu;
+  op->menu = Menu::Tools;
   for (const auto& s : tool.steps)
     if (s["id"] == tool.outputs.front()) op->result = registry.find(s["op"].get<std::string>())->result;
   for (const auto& in : tool.inputs) {

@@ -204,7 +204,7 @@ TEST(EveryOperationCoverage, OneMenuOfEachBuildsAnObject) {
   for (const auto& [name, c] : cases()) menus.insert(OperationRegistry::builtin().find(name)->menu);
   const PipLayout layout;
   for (Menu m : layout.bar())
-    if (m != kToolsMenu) EXPECT_TRUE(menus.count(m)) << menu_name(m);  // Tools: the user's own
+    if (m != Menu::Tools) EXPECT_TRUE(menus.count(m)) << menu_name(m);  // Tools: the user's own
 }
 
 TEST(EveryOperationCoverage, PointsByPointModeOnCurvesAndSurfaces) {

@@ -27,7 +27,7 @@ TEST(UserToolsPip, DefineButtonsSaveTheSelectionAsAToolAndItsButtonAppliesIt) {
   Rig rig(layer);
   rig.start();
   // Pressing save before choosing inputs says what to do.
-  rig.open(kToolsMenu);
+  rig.open(Menu::Tools);
   rig.press("tool:save");
   EXPECT_NE(itest::last_status(rig.last).find("choose the tool's inputs first"), std::string::npos);
   rig.select("A");
@@ -43,8 +43,8 @@ TEST(UserToolsPip, DefineButtonsSaveTheSelectionAsAToolAndItsButtonAppliesIt) {
   EXPECT_EQ(rig.last.commands[0].command["inputs"], nlohmann::ordered_json::array({"A", "B"}));
   EXPECT_EQ(rig.last.commands[0].command["outputs"], nlohmann::ordered_json::array({"M"}));
   // Its button is in the Tools menu now; pressing it with C, D selected applies it.
-  ASSERT_EQ(layer.layout().buttons(kToolsMenu).size(), 1u);
-  EXPECT_EQ(layer.layout().buttons(kToolsMenu)[0].name, "op:tool1");
+  ASSERT_EQ(layer.layout().buttons(Menu::Tools).size(), 1u);
+  EXPECT_EQ(layer.layout().buttons(Menu::Tools)[0].name, "op:tool1");
   rig.select("C");
   rig.select("D");
   rig.press("op:tool1");
@@ -69,10 +69,10 @@ TEST(UserToolsPip, AToolDefinedByACommandAppearsInTheMenuWithItsHelp) {
   itest::exec(c, R"({"op": "define_tool", "name": "middle", "help": "The middle of two points.",
                     "inputs": ["A", "B"], "outputs": ["M"]})");
   InteractionLayer layer(c);
-  ASSERT_EQ(layer.layout().buttons(kToolsMenu).size(), 1u);
+  ASSERT_EQ(layer.layout().buttons(Menu::Tools).size(), 1u);
   Rig rig(layer);
   rig.start();
-  rig.open(kToolsMenu);
+  rig.open(Menu::Tools);
   rig.hover("op:middle");
   const auto hover = itest::events_of(rig.last, "hover");
   ASSERT_FALSE(hover.empty());

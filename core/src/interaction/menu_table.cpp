@@ -8,7 +8,7 @@ std::string menu_tables_markdown(const PipLayout& layout) {
   std::string out;
   for (Menu m : layout.bar()) {
     out += "### " + std::string(menu_name(m)) + "\n\n| button | select (in this order within a kind) | result |\n|---|---|---|\n";
-    if (m == kToolsMenu)  // the user's tools come and go; the define buttons stay
+    if (m == Menu::Tools)  // the user's tools come and go; the define buttons stay
       out += "| tool inputs | the objects that become the inputs of a new tool | (none): remembers them as the new "
              "tool's inputs |\n| save tool | the new tool's outputs | (none): saves them, with what they are made of "
              "back to the inputs, as the next tool1, tool2, ... (`define_tool`) |\n";

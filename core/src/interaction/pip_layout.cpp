@@ -15,7 +15,7 @@ constexpr Menu kSeedBar[] = {Menu::TwoD,      Menu::ThreeD,    Menu::Construct,
 constexpr Menu kAllMenus[] = {Menu::Points,    Menu::TwoD,      Menu::ThreeD,
                               Menu::Construct, Menu::Intersect, Menu::Transform,
                               Menu::Diffgeo,   Menu::Measure,   Menu::Edit};
-constexpr int kMenuCount = 9;  // the registry's menus; the Tools menu's buttons are tool_buttons_
+constexpr int kMenuCount = 9;  // the registry's menus (not Tools: its buttons are tool_buttons_)
 
 struct SystemInfo {
   SystemButton button;
@@ -107,7 +107,7 @@ PipLayout::PipLayout(const OperationRegistry& registry) : registry_(registry), b
     if (m != Menu::Points && m != Menu::Edit &&
         std::find(bar_.begin(), bar_.end(), m) == bar_.end() && !buttons(m).empty())
       bar_.push_back(m);
-  bar_.push_back(kToolsMenu);  // always: its define buttons make the first tool
+  bar_.push_back(Menu::Tools);  // always: its define buttons make the first tool
 }
 
 void PipLayout::set_tools(const std::vector<const UserTool*>& tools) {
@@ -118,7 +118,7 @@ void PipLayout::set_tools(const std::vector<const UserTool*>& tools) {
 }
 
 const std::vector<OpButton>& PipLayout::buttons(Menu m) const {
-  if (m == kToolsMenu) return tool_buttons_;
+  if (m == Menu::Tools) return tool_buttons_;
   return buttons_[static_cast<int>(m)];
 }
 
@@ -184,7 +184,7 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
   const Rect work = G::kWork;
   std::vector<OpButton> list = buttons(*open);
   // The Tools menu starts with its define buttons (op == null here).
-  const std::size_t defines = *open == kToolsMenu ? 2 : 0;
+  const std::size_t defines = *open == Menu::Tools ? 2 : 0;
   if (defines)
     list.insert(list.begin(), {OpButton{nullptr, std::nullopt, "tool:inputs", std::nullopt, "tool inputs"},
                                OpButton{nullptr, std::nullopt, "tool:save", std::nullopt, "save tool"}});

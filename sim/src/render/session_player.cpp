@@ -45,9 +45,8 @@ SessionOverview overview_of(const journal::JournalReader& reader) {
 namespace {
 
 std::optional<Menu> menu_by_name(const std::string& name) {
-  for (int i = 0; i <= static_cast<int>(Menu::Edit); ++i)
+  for (int i = 0; i <= static_cast<int>(Menu::Tools); ++i)
     if (menu_name(static_cast<Menu>(i)) == name) return static_cast<Menu>(i);
-  if (name == menu_name(kToolsMenu)) return kToolsMenu;
   return std::nullopt;
 }
 

@@ -113,7 +113,7 @@ void Student::show_button(int64_t user, const std::string& widget) {
     for (const auto& b : layout.buttons(m))
       if (b.name == widget) menu = m;
   if (!menu && widget.starts_with("slider:")) menu = Menu::Transform;
-  if (!menu && widget.starts_with("tool:")) menu = kToolsMenu;
+  if (!menu && widget.starts_with("tool:")) menu = Menu::Tools;
   if (!menu) throw ScriptError(0, "internal: no menu holds '" + widget + "'");
   const std::string tab = "tab:" + std::string(menu_name(*menu));
   const auto& bar = layout.bar();

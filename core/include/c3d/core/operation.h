@@ -25,7 +25,8 @@ using Mover = std::function<std::vector<std::pair<std::string, FieldValue>>(
     const BuildInputs&, const Vec3& target)>;
 
 /// The PIP menus of Construct3D (seed figures 21-22).
-enum class Menu : uint8_t { Points, TwoD, ThreeD, Construct, Intersect, Transform, Diffgeo, Measure, Edit };
+// Tools holds the user tools (user_tool.h), never a built-in operation.
+enum class Menu : uint8_t { Points, TwoD, ThreeD, Construct, Intersect, Transform, Diffgeo, Measure, Edit, Tools };
 std::string_view menu_name(Menu m);
 
 struct OperationSpec {

@@ -19,11 +19,6 @@ namespace c3d {
 
 class OperationRegistry;
 
-/// The PIP menu of the user tools (menu_name: "Tools"). A value of Menu
-/// beyond the built-in menus, so that the registry's enum stays as it is;
-/// no built-in operation is in it.
-inline constexpr Menu kToolsMenu = static_cast<Menu>(200);
-
 struct ToolInput {
   std::string id;                       // the input's name inside the tool's steps
   std::vector<std::string> kind_names;  // kinds it accepts, as construction.md names them

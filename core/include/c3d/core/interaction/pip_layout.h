@@ -163,7 +163,7 @@ class PipLayout {
   const OperationRegistry& registry_;
   std::vector<Menu> bar_;
   std::vector<std::vector<OpButton>> buttons_;  // by Menu
-  std::vector<OpButton> tool_buttons_;          // kToolsMenu
+  std::vector<OpButton> tool_buttons_;          // Menu::Tools
 };
 
 /// Help note of a widget (the text shown at the top of the PIP while the pen
