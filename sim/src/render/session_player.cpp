@@ -7,7 +7,6 @@
 #include "c3d/core/interaction/pose.h"
 #include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/interaction/user_colors.h"
-#include "c3d/core/user_tool.h"
 
 namespace c3d::sim::render {
 
