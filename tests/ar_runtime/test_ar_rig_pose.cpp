@@ -1,5 +1,6 @@
 // Rig poses from painted frames: the whole board, partial views (tags cut
 // off or covered), the pen and the PIP in the world frame.
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -201,26 +202,43 @@ TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {
   EXPECT_GT(poses, 300);  // the real detections among them gave poses (611 of 4500 rig fits)
 }
 
-TEST(ArRigPose, ADeviceAtRestStaysPutWhileTheHeadCameraTurns) {
-  // Video see-through: the camera turns quickly (the head), the pen lies
-  // still. Its filtered world pose must not take on the camera filter's lag.
-  Views v;
-  RigTracker tracker(v.rig, v.cam);  // moving camera, filters on
-  const Eigen::Isometry3d pen = pose({-0.12, 0.05, 0.06}, 25);
+/// The worst error of a pen lying still while the camera (the head) moves
+/// 0.3 m/s sideways and turns 40°/s, over a second at 30 fps.
+struct RestingPenErrors {
   double worst_mm = 0, worst_deg = 0;
+};
+RestingPenErrors resting_pen_under_a_turning_camera(const TrackerOptions& o) {
+  Views v;
+  RigTracker tracker(v.rig, v.cam, o);
+  const Eigen::Isometry3d pen = pose({-0.12, 0.05, 0.06}, 25);
+  RestingPenErrors e;
   for (int i = 0; i < 30; ++i) {
-    // 0.3 m per second sideways while turning 40 degrees per second.
     const double t = i / 30.0;
     const auto world_from_camera = camera_looking_at({-0.05 + 0.3 * t, -0.38, 0.33}, {0.0, -0.03 + 0.05 * t, 0});
     const auto f = tracker.process(test::paint_rig(v.scene, v.cam, world_from_camera, {{"pen0", pen}}), i, t);
     for (const auto& d : f.devices) {
       if (d.device != "pen0" || i < 3) continue;
-      worst_mm = std::max(worst_mm, 1000 * (d.world_from_device.translation() - pen.translation()).norm());
-      worst_deg = std::max(worst_deg, test::angle_deg(d.world_from_device.linear(), pen.linear()));
+      e.worst_mm = std::max(e.worst_mm, 1000 * (d.world_from_device.translation() - pen.translation()).norm());
+      e.worst_deg = std::max(e.worst_deg, test::angle_deg(d.world_from_device.linear(), pen.linear()));
     }
   }
-  EXPECT_LT(worst_mm, 2.0);
-  EXPECT_LT(worst_deg, 1.0);
+  return e;
+}
+
+TEST(ArRigPose, ADeviceAtRestStaysPutWhileTheHeadCameraTurns) {
+  // Video see-through: the camera turns quickly (the head), the pen lies
+  // still. Its filtered world pose must not take on the camera filter's lag.
+  TrackerOptions raw_options;
+  raw_options.filter = false;
+  const RestingPenErrors raw = resting_pen_under_a_turning_camera(raw_options);
+  const RestingPenErrors filtered = resting_pen_under_a_turning_camera(TrackerOptions{});
+  std::printf("resting pen, turning camera: raw worst %.3f mm %.3f deg, filtered worst %.3f mm %.3f deg\n",
+              raw.worst_mm, raw.worst_deg, filtered.worst_mm, filtered.worst_deg);
+  // At rest the filter takes at least half the raw error away (docs/ar.md's
+  // goal for jitter), the camera's motion notwithstanding, and adds no lag.
+  EXPECT_LE(filtered.worst_mm, 0.5 * raw.worst_mm);
+  EXPECT_LE(filtered.worst_deg, raw.worst_deg);
+  EXPECT_LT(filtered.worst_deg, 1.0);
 }
 
 // The prior (the rig's pose in the previous frame) is where the refinement

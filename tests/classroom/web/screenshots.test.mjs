@@ -56,8 +56,8 @@ await runTest('screenshots: the student\'s and the teacher\'s view match their r
 
   // Strict enough: without the curve i the picture must not pass.
   await student.evaluate(() => window.c3d.setDrawn('i', false));
-  const broken = comparePng(await snapshot(student, 'c3d'), join(REFERENCE_DIR, 'student-home.png'));
-  t.check(broken.updated || (!broken.ok && broken.differing > 0), 'the student\'s view without the curve i fails the comparison', `${(broken.share * 100).toFixed(3)}% differ`);
+  const broken = comparePng(await snapshot(student, 'c3d'), join(REFERENCE_DIR, 'student-home.png'), { mayUpdate: false });
+  t.check(!broken.ok && broken.differing > 0, 'the student\'s view without the curve i fails the comparison', `${(broken.share * 100).toFixed(3)}% differ`);
   await student.evaluate(() => window.c3d.setDrawn('i', true));
 
   const teacher = await browser.newPage(t.log);

@@ -7,9 +7,10 @@ import { requireFromWeb } from './paths.mjs';
 
 const { PNG } = requireFromWeb('pngjs');
 
-export function comparePng(actualBuffer, referencePath, { channelTolerance = 24, maxShare = 0.001, outDir } = {}) {
+// `mayUpdate: false` for a picture that must differ from the reference (it never replaces it).
+export function comparePng(actualBuffer, referencePath, { channelTolerance = 24, maxShare = 0.001, outDir, mayUpdate = true } = {}) {
   const actual = PNG.sync.read(actualBuffer);
-  if (process.env.C3D_UPDATE_REFERENCE === '1') {
+  if (mayUpdate && process.env.C3D_UPDATE_REFERENCE === '1') {
     writeFileSync(referencePath, actualBuffer);
     return { updated: true, share: 0, differing: 0 };
   }
