@@ -95,14 +95,24 @@ TEST(SceneStream, DeferredJobIsDrawnOutsideAndCommittedOnce) {
   EXPECT_EQ(next.jobs[1].rev, job.rev + 1);
 }
 
-TEST(SceneStream, JobOfADeletedObjectIsStale) {
+/// Both objects drawn once in place (at t0), then the centre moved: the
+/// update at t0 + 1 s hands out both drawings as jobs.
+struct OutstandingJobs {
   Construction c;
-  make_sphere_on_point(c);
-  SceneStream stream(DrawingOptions{}, always_costly(true));
+  SceneStream stream{DrawingOptions{}, always_costly(true)};
   const Clock::time_point t0{};
-  stream.update(c, t0);
-  move_center(c, 0.01);
-  const SceneDiff d = stream.update(c, t0 + 1s);
+  SceneDiff d;
+  OutstandingJobs() {
+    make_sphere_on_point(c);
+    stream.update(c, t0);
+    move_center(c, 0.01);
+    d = stream.update(c, t0 + 1s);
+  }
+};
+
+TEST(SceneStream, JobOfADeletedObjectIsStale) {
+  OutstandingJobs x;
+  auto& [c, stream, t0, d] = x;
   ASSERT_EQ(d.jobs.size(), 2u);
   c.apply(nlohmann::json{{"op", "delete"}, {"id", "S"}});
   EXPECT_EQ(stream.update(c, t0 + 2s).removed, (std::vector<std::string>{"S"}));
@@ -112,13 +122,8 @@ TEST(SceneStream, JobOfADeletedObjectIsStale) {
 }
 
 TEST(SceneStream, AbandonedJobIsDrawnAgainOnTheNextChange) {
-  Construction c;
-  make_sphere_on_point(c);
-  SceneStream stream(DrawingOptions{}, always_costly(true));
-  const Clock::time_point t0{};
-  stream.update(c, t0);
-  move_center(c, 0.01);
-  const SceneDiff d = stream.update(c, t0 + 1s);
+  OutstandingJobs x;
+  auto& [c, stream, t0, d] = x;
   ASSERT_EQ(d.jobs.size(), 2u);
   for (const auto& j : d.jobs) stream.abandon(j);
   move_center(c, 0.02);
