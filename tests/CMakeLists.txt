@@ -95,6 +95,7 @@ if(C3D_BUILD_BENCHMARKS)
     c3d_add_executable(c3d_bench ${C3D_BENCHES})
     target_link_libraries(c3d_bench PRIVATE c3d::core benchmark::benchmark)
     target_link_libraries(c3d_bench PRIVATE SQLite::SQLite3)  # the journal's raw-insert baseline
+    target_include_directories(c3d_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)  # scenes shared with the tests
   endif()
 endif()
 

@@ -9,6 +9,7 @@
 
 #include "c3d/core/construction.h"
 #include "c3d/core/scene_reader.h"
+#include "locus_scenes.h"
 
 namespace {
 
@@ -19,27 +20,8 @@ void apply_all(c3d::Construction& c, const char* scene) {
   c3d::read_scene(in, [&](std::size_t, const json& cmd) { c.apply(cmd); });
 }
 
-const char* const kMidpointCircle = R"(
-{"op":"point","id":"O","at":[0,0,0]}
-{"op":"point","id":"X","at":[2,0,0]}
-{"op":"point","id":"Y","at":[0,2,0]}
-{"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"}
-{"op":"point","id":"A","at":[1,1,0.5]}
-{"op":"point_on","id":"P","object":"k","t":0.3}
-{"op":"midpoint","id":"M","of":["A","P"]}
-{"op":"locus","id":"L","point":"M","driver":"P"}
-)";
-
-const char* const kHelixCentre = R"(
-{"op":"point","id":"A","at":[0,0,0]}
-{"op":"point","id":"Z","at":[0,0,1]}
-{"op":"line","id":"ax","through":["A","Z"]}
-{"op":"point","id":"S","at":[1,0,0]}
-{"op":"helix","id":"h","axis":"ax","point":"S","parameter":0.5,"angle":720}
-{"op":"point_on","id":"P","object":"h","t":1}
-{"op":"curvature_center","id":"C","curve":"h","point":"P"}
-{"op":"locus","id":"L","point":"C","driver":"P"}
-)";
+using c3d::test::kHelixCentre;
+using c3d::test::kMidpointCircle;
 
 const char* const kCylinder = R"(
 {"op":"point","id":"O","at":[0,0,0]}
@@ -59,19 +41,20 @@ const char* const kCylinder = R"(
 {"op":"locus_surface","id":"L","curve":"k","driver":"P","range":[0,2]}
 )";
 
-/// Drags the free point A (the locus's only dependent is the locus itself).
-void drag(benchmark::State& state, const char* scene) {
+/// Drags a free point the locus depends on: A (the midpoint's end, the
+/// circle's centre) or O (the helix's axis foot).
+void drag(benchmark::State& state, const char* scene, const char* id = "A") {
   c3d::Construction c;
   apply_all(c, scene);
   int i = 0;
   for (auto _ : state) {
     const double s = 0.01 * (i++ % 50);
-    c.apply(json{{"op", "move"}, {"id", "A"}, {"to", {1 + s, 1 - s, 0.5}}, {"drag", "bench"}});
+    c.apply(json{{"op", "move"}, {"id", id}, {"to", {1 + s, 1 - s, 0.5}}, {"drag", "bench"}});
   }
 }
 
 void BM_LocusDragMidpointCircle(benchmark::State& state) { drag(state, kMidpointCircle); }
-void BM_LocusDragHelixCentre(benchmark::State& state) { drag(state, kHelixCentre); }
+void BM_LocusDragHelixCentre(benchmark::State& state) { drag(state, kHelixCentre, "O"); }
 void BM_LocusSurfaceDragCylinder(benchmark::State& state) { drag(state, kCylinder); }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "c3d/core/construction_snapshot.h"
 #include "c3d/core/errors.h"
+#include "locus_scenes.h"
 #include "test_helpers.h"
 
 namespace {
@@ -17,32 +18,8 @@ namespace {
 using c3d::Vec3;
 using c3d::test::Scene;
 
-// A circle of radius 2 about O in the xy plane, P glued to it, M the
-// midpoint of A and P: M traces the circle of radius 1 about A/2 (O + A)/2.
-const char* const kMidpointCircle = R"(
-{"op":"point","id":"O","at":[0,0,0]}
-{"op":"point","id":"X","at":[2,0,0]}
-{"op":"point","id":"Y","at":[0,2,0]}
-{"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"}
-{"op":"point","id":"A","at":[1,1,0.5]}
-{"op":"point_on","id":"P","object":"k","t":0.3}
-{"op":"midpoint","id":"M","of":["A","P"]}
-{"op":"locus","id":"L","point":"M","driver":"P"}
-)";
-
-// A right-handed helix of radius r = 1 and parameter c = 0.5 about the z
-// axis; its centre of curvature traces the helix of radius c^2/r = 0.25 with
-// the same c: curvature R/(R^2+c^2) = 0.8, torsion c/(R^2+c^2) = 1.6.
-const char* const kHelixCentre = R"(
-{"op":"point","id":"O","at":[0,0,0]}
-{"op":"point","id":"Z","at":[0,0,1]}
-{"op":"line","id":"ax","through":["O","Z"]}
-{"op":"point","id":"S","at":[1,0,0]}
-{"op":"helix","id":"h","axis":"ax","point":"S","parameter":0.5,"angle":720}
-{"op":"point_on","id":"P","object":"h","t":1}
-{"op":"curvature_center","id":"C","curve":"h","point":"P"}
-{"op":"locus","id":"L","point":"C","driver":"P"}
-)";
+using c3d::test::kHelixCentre;
+using c3d::test::kMidpointCircle;
 
 // Glues a point to the locus at t and reads curvature and torsion there.
 struct LocusProbe {
