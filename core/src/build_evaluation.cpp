@@ -4,7 +4,37 @@
 
 namespace c3d {
 
+namespace {
+
+/// The first referenced value whose kind its field does not take, as a
+/// reason: an input that was undefined when referenced (OperationSpec::results)
+/// and turned out another kind.
+std::optional<std::string> input_of_wrong_kind(const Definition& def, const BuildInputs& inputs) {
+  for (std::size_t i = 0; i < def.fields.size(); ++i) {
+    const FieldSpec& f = def.op->fields[i];
+    if (f.kinds.empty()) continue;
+    std::vector<Ref> refs;
+    if (auto* r = std::get_if<Ref>(&def.fields[i])) refs.push_back(*r);
+    else if (auto* l = std::get_if<std::vector<Ref>>(&def.fields[i])) refs = *l;
+    else if (auto* g = std::get_if<std::vector<std::vector<Ref>>>(&def.fields[i]))
+      for (const auto& row : *g) refs.insert(refs.end(), row.begin(), row.end());
+    for (const Ref& r : refs) {
+      const Value* v = inputs.value_of(r.slot);
+      if (v && !f.kinds.contains(kind_of(*v)))
+        return "its input '" + inputs.id_of(r.slot) + "' is a " + std::string(kind_name(kind_of(*v))) +
+               ", and '" + f.name + "' takes a " + f.kinds.describe();
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 void build_evaluation(const Definition& def, const BuildInputs& inputs, Evaluation& out) {
+  if (auto reason = input_of_wrong_kind(def, inputs)) {
+    out.reason = std::move(*reason);
+    return;
+  }
   try {
     Value v = def.op->build(inputs);
     if (!is_finite(v)) {

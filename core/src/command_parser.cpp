@@ -33,7 +33,7 @@ Ref parse_ref(const FieldSpec& f, const nlohmann::json& j, const ReferenceLookup
   const std::string id = j.get<std::string>();
   const auto target = lookup(id);
   if (!target) fail(f, "no object has the id '" + id + "'");
-  if (!f.kinds.empty() && !f.kinds.contains(target->kind))
+  if (!f.kinds.empty() && !f.kinds.intersects(target->may_be))
     fail(f, "'" + id + "' is a " + std::string(kind_name(target->kind)) + ", expected a " +
                 f.kinds.describe());
   return Ref{target->slot};

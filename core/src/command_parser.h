@@ -14,6 +14,9 @@ namespace c3d {
 struct ReferenceTarget {
   int slot;
   Kind kind;
+  /// The kinds it may be referenced as: its kind, or while it is undefined
+  /// every kind its operation can produce (OperationSpec::results).
+  KindSet may_be;
 };
 /// Finds a live object by id.
 using ReferenceLookup = std::function<std::optional<ReferenceTarget>(const std::string&)>;

@@ -179,13 +179,19 @@ CommandOutcome Construction::create(const nlohmann::json& command, const Operati
   return {id, {id}};
 }
 
+std::optional<ReferenceTarget> Construction::reference_target(const std::string& id) const {
+  auto it = live_ids_.find(id);
+  if (it == live_ids_.end()) return std::nullopt;
+  const Slot& s = slots_[it->second];
+  const Kind kind = s.evaluation->kind;
+  const KindSet results = s.definition->op->results;
+  const bool open = !s.evaluation->defined() && !results.empty();
+  return ReferenceTarget{it->second, kind, open ? results : KindSet{kind}};
+}
+
 std::string Construction::create_into(const nlohmann::json& command, const OperationSpec& op,
                                       HistoryEntry& entry, int64_t& auto_id) {
-  ReferenceLookup lookup = [this](const std::string& id) -> std::optional<ReferenceTarget> {
-    auto it = live_ids_.find(id);
-    if (it == live_ids_.end()) return std::nullopt;
-    return ReferenceTarget{it->second, slots_[it->second].evaluation->kind};
-  };
+  ReferenceLookup lookup = [this](const std::string& id) { return reference_target(id); };
   auto def = std::make_shared<Definition>(parse_definition(op, command, lookup));
   ops::fill_support(*def, [this](int slot) { return slots_.at(slot).definition.get(); });
   if (auto it = command.find("id"); it != command.end()) {
@@ -408,11 +414,7 @@ Evaluation Construction::preview(const nlohmann::json& command) const {
   if (!spec && find_tool(command["op"].get<std::string>()))
     throw CommandError("the tool '" + command["op"].get<std::string>() + "' has no preview: press it to apply it");
   if (!spec) throw CommandError("unknown op '" + command["op"].get<std::string>() + "'");
-  ReferenceLookup lookup = [this](const std::string& id) -> std::optional<ReferenceTarget> {
-    auto it = live_ids_.find(id);
-    if (it == live_ids_.end()) return std::nullopt;
-    return ReferenceTarget{it->second, slots_[it->second].evaluation->kind};
-  };
+  ReferenceLookup lookup = [this](const std::string& id) { return reference_target(id); };
   Definition def = parse_definition(*spec, command, lookup);
   ops::fill_support(def, [this](int slot) { return slots_.at(slot).definition.get(); });
   try {

@@ -45,11 +45,7 @@ CommandOutcome Construction::define_tool(const json& command) {
 CommandOutcome Construction::apply_tool(const json& command, const UserTool& tool) {
   const std::string where = "tool '" + tool.name + "'";
   // The tool's inputs are fields of its operation, checked like a built-in's.
-  ReferenceLookup lookup = [this](const std::string& id) -> std::optional<ReferenceTarget> {
-    auto it = live_ids_.find(id);
-    if (it == live_ids_.end()) return std::nullopt;
-    return ReferenceTarget{it->second, slots_[it->second].evaluation->kind};
-  };
+  ReferenceLookup lookup = [this](const std::string& id) { return reference_target(id); };
   Definition parsed;
   try {
     parsed = parse_definition(*tool.op, command, lookup);

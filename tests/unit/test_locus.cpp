@@ -86,25 +86,30 @@ TEST(Locus, CentreOfCurvatureOfAHelixTracesAHelixWithKnownCurvatureAndTorsion) {
 // C = (s, r, 0). P dropped onto the xy plane is (-r sin a, -r cos a, 0), and
 // the midpoint of it and C is the cycloid of rolling radius R = r/2:
 // (R (a - sin a), R (1 - cos a), 0), curvature 1 / (4 R |sin(a/2)|), torsion 0.
-const char* const kRollingCycloid = R"(
+// The frame both rolling constructions stand on: the ground line g (x), the
+// helix h about the -z axis, the diagonal along (1, 0, -1) and the line y = r.
+const char* const kRollingFrame = R"(
 {"op":"point","id":"O","at":[0,0,0]}
 {"op":"point","id":"X1","at":[1,0,0]}
-{"op":"point","id":"Y1","at":[0,1,0]}
 {"op":"line","id":"g","through":["O","X1"]}
-{"op":"plane","id":"ground","through":["O","X1","Y1"]}
 {"op":"point","id":"Zm","at":[0,0,-1]}
 {"op":"line","id":"ax","through":["O","Zm"]}
 {"op":"point","id":"S","at":[0,-2,0]}
 {"op":"helix","id":"h","axis":"ax","point":"S","parameter":2,"angle":720}
-{"op":"point_on","id":"P","object":"h","t":1e6}
-{"op":"plane_normal_to_line","id":"lev","line":"ax","point":"P"}
 {"op":"point","id":"D","at":[1,0,-1]}
 {"op":"line","id":"diag","through":["O","D"]}
-{"op":"intersect","id":"E","of":["lev","diag"]}
-{"op":"plane_normal_to_line","id":"nT","line":"g","point":"E"}
 {"op":"point","id":"R1","at":[0,2,0]}
 {"op":"point","id":"R2","at":[1,2,0]}
 {"op":"line","id":"top","through":["R1","R2"]}
+)";
+
+const std::string kRollingCycloid = std::string(kRollingFrame) + R"(
+{"op":"point","id":"Y1","at":[0,1,0]}
+{"op":"plane","id":"ground","through":["O","X1","Y1"]}
+{"op":"point_on","id":"P","object":"h","t":1e6}
+{"op":"plane_normal_to_line","id":"lev","line":"ax","point":"P"}
+{"op":"intersect","id":"E","of":["lev","diag"]}
+{"op":"plane_normal_to_line","id":"nT","line":"g","point":"E"}
 {"op":"intersect","id":"C","of":["nT","top"]}
 {"op":"line_normal_to_plane","id":"drop","plane":"ground","point":"P"}
 {"op":"intersect","id":"Pg","of":["drop","ground"]}
@@ -154,6 +159,49 @@ TEST(Locus, APointOfARollingConstructionTracesACycloid) {
     std::printf("rolling cycloid %g degrees before the cusp: curvature %.6g, relative error %.3g\n", off,
                 q.curvature, std::abs(q.curvature - kappa) / kappa);
   }
+}
+
+// The same rolling, driven as a student would drive it: T runs along the
+// ground line (x = s), the plane x = s through T meets the diagonal at
+// (s, 0, -s), the level plane z = -s through that point cuts the helix at
+// its point of angle a = s / r, and the projection of that point onto the
+// ground (a point, though `project` is declared a curve) and C give M.
+const std::string kGroundDrivenCycloid = std::string(kRollingFrame) + R"(
+{"op":"point_on","id":"T","object":"g","t":3}
+{"op":"plane_normal_to_line","id":"nT","line":"g","point":"T"}
+{"op":"intersect","id":"E","of":["nT","diag"]}
+{"op":"plane_normal_to_line","id":"lev","line":"ax","point":"E"}
+{"op":"intersect","id":"P","of":["h","lev"]}
+{"op":"intersect","id":"C","of":["nT","top"]}
+{"op":"project","id":"Pg","object":"P","onto":"xy"}
+{"op":"midpoint","id":"M","of":["C","Pg"]}
+)";
+
+TEST(Locus, APointOfARollingConstructionDrivenAlongTheGroundTracesACycloid) {
+  const double r = 2, R = 1;
+  const auto cycloid = [R](double a) { return Vec3(R * (a - std::sin(a)), R * (1 - std::cos(a)), 0); };
+  const double s0 = r * 10 * M_PI / 180, s1 = r * 710 * M_PI / 180;
+  Scene s(kGroundDrivenCycloid + R"({"op":"locus","id":"L","point":"M","driver":"T","range":[)" +
+          std::to_string(s0) + "," + std::to_string(s1) + "]}");
+  ASSERT_TRUE(s.defined("M")) << s.reason("M") << s.reason("P");
+  EXPECT_VEC_NEAR(s.point("M"), cycloid(3 / r), 1e-13);
+  ASSERT_TRUE(s.defined("L")) << s.reason("L");
+  double worst_pos = 0, worst_k = 0;
+  for (int arch = 0; arch < 2; ++arch)
+    for (int i = 0; i < 12; ++i) {
+      const double a = (360 * arch + 30 + 300 * (i + 0.37) / 12) * M_PI / 180;
+      const LocusProbe q = probe(s, "L", r * a);
+      worst_pos = std::max(worst_pos, (q.point - cycloid(a)).norm());
+      const double kappa = 1 / (4 * R * std::abs(std::sin(a / 2)));
+      worst_k = std::max(worst_k, std::abs(q.curvature - kappa) / kappa);
+    }
+  EXPECT_LT(worst_pos, 1e-7);
+  EXPECT_LT(worst_k, 1e-6);
+  std::printf("ground-driven rolling cycloid: position error %.3g, relative curvature error %.3g\n", worst_pos,
+              worst_k);
+  // Dragging T drags the whole rolling construction along.
+  s.apply(R"({"op":"move","id":"T","to":[7,0,0]})");
+  EXPECT_VEC_NEAR(s.point("M"), cycloid(7 / r), 1e-12);
 }
 
 TEST(Locus, PartsWhereTheTracedPointIsUndefinedAreSeparate) {

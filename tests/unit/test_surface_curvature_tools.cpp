@@ -299,16 +299,61 @@ TEST(NormalSection, PassesThroughThePointInItsPlane) {
 
 // On the inside of the torus near (0.2, 2, 0.3), OpenCASCADE's section by
 // the normal plane along dir1 has parts whose ends cannot be refined onto
-// both surfaces; such parts are skipped (printing them crashed `c3d eval`),
-// so the section is undefined with the reason instead.
-TEST(NormalSection, UndefinedWhereNoPartThroughThePointCanBeRefined) {
+// both surfaces (they run into a point where the plane touches the torus).
+// The part through P is kept up to where refining succeeds: defined, in its
+// plane, through P, and its curvature there is Euler's.
+TEST(NormalSection, DefinedUpToWhereItsSectionCanNoLongerBeRefined) {
   Scene s(kTorus);
   glue(s, "P", "torus", Vec3(0.2, 2, 0.3));
   const PrincipalCurvatures pc = compute_principal_curvatures(jet_near(s, "torus", s.point("P")));
-  add_direction(s, "dir", "P", pc, 0.05);
+  const double t = 0.05;
+  add_direction(s, "dir", "P", pc, t);
   add_tool(s, "normal_section", "ns", "torus", "P", {{"direction", "dir"}});
-  EXPECT_FALSE(s.defined("ns"));
-  EXPECT_NE(s.reason("ns").find("no part through 'P'"), std::string::npos) << s.reason("ns");
+  ASSERT_TRUE(s.defined("ns")) << s.reason("ns");
+  const auto& c = *std::get<CurveValue>(s.value_of("ns")).curve;
+  EXPECT_LT((c.nearest_point(s.point("P")) - s.point("P")).norm(), 1e-9);
+  const Vec3 plane_normal = pc.normal.cross(std::cos(t) * pc.dir1 + std::sin(t) * pc.dir2).normalized();
+  const SurfacePtr torus = as_surface(s.value_of("torus"));
+  for (int k = 0; k <= 16; ++k) {
+    const Vec3 q = c.point(c.first_parameter() + (c.last_parameter() - c.first_parameter()) * k / 16);
+    EXPECT_NEAR((q - s.point("P")).dot(plane_normal), 0.0, 1e-9) << k;
+    const Vec2 uv = torus->nearest_uv(q);
+    EXPECT_LT((torus->point(uv.x(), uv.y()) - q).norm(), 1e-9) << k;
+  }
+  s.c.apply(json{{"op", "curvature"}, {"id", "kn"}, {"curve", "ns"}, {"point", "P"}});
+  const double euler = pc.k1 * std::cos(t) * std::cos(t) + pc.k2 * std::sin(t) * std::sin(t);
+  EXPECT_NEAR(s.value("kn"), std::abs(euler), 1e-8);
+  EXPECT_NO_THROW(construction_to_text(s.c));
+}
+
+// Twelve directions at four points inside the torus, where plane sections
+// run into nodes: every one has its section, with Euler's curvature.
+TEST(NormalSection, EveryDirectionHasASectionInsideATorus) {
+  Scene s(kTorus);
+  const std::vector<Vec3> near = {Vec3(0.2, 2, 0.3), Vec3(-1.4, -1.4, -0.5), Vec3(kR - kr, -0.2, 0.1),
+                                  Vec3(1.5, 1.2, 0.6)};
+  int defined = 0;
+  for (std::size_t n = 0; n < near.size(); ++n) {
+    const std::string p = "P" + std::to_string(n);
+    glue(s, p, "torus", near[n]);
+    const PrincipalCurvatures pc = compute_principal_curvatures(jet_near(s, "torus", s.point(p)));
+    ASSERT_EQ(pc.classification, "hyperbolic") << p;
+    for (int i = 0; i < 12; ++i) {
+      const double t = i * kPi / 12;
+      const std::string id = p + "_" + std::to_string(i);
+      add_direction(s, "dir" + id, p, pc, t);
+      add_tool(s, "normal_section", "ns" + id, "torus", p, {{"direction", "dir" + id}});
+      s.c.apply(json{{"op", "curvature"}, {"id", "k" + id}, {"curve", "ns" + id}, {"point", p}});
+      if (!s.defined("k" + id)) {
+        ADD_FAILURE() << id << ": " << s.reason("ns" + id) << s.reason("k" + id);
+        continue;
+      }
+      ++defined;
+      const double euler = pc.k1 * std::cos(t) * std::cos(t) + pc.k2 * std::sin(t) * std::sin(t);
+      EXPECT_NEAR(s.value("k" + id), std::abs(euler), 1e-8) << id;
+    }
+  }
+  EXPECT_EQ(defined, 48);
   EXPECT_NO_THROW(construction_to_text(s.c));
 }
 

@@ -139,6 +139,51 @@ CurveJet IntersectionCurve::jet_near(const Vec3& p, double& distance) const {
   return compute_intersection_jet(*s1_, *s2_, *r, to_vec3(sd));
 }
 
+namespace {
+
+bool refines_at(const CurveGeometry& c, double t) {
+  try {
+    (void)c.point(t);
+    return true;
+  } catch (const Undefined&) {
+    return false;
+  }
+}
+
+/// The parameter between `bad` (fails) and `good` (refines) where refining
+/// starts to succeed, on the good side.
+double refinable_limit(const CurveGeometry& c, double bad, double good) {
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (bad + good);
+    (refines_at(c, mid) ? good : bad) = mid;
+  }
+  return good;
+}
+
+}  // namespace
+
+std::shared_ptr<const IntersectionCurve> refinable_stretch(std::shared_ptr<const IntersectionCurve> part) {
+  const double first = part->first_parameter(), last = part->last_parameter();
+  const bool first_ok = refines_at(*part, first), last_ok = refines_at(*part, last);
+  if (first_ok && last_ok) return part;
+  // Start each search from the sample nearest its end that refines.
+  constexpr int kProbes = 48;
+  std::vector<double> good;
+  for (int i = 0; i <= kProbes; ++i) {
+    const double t = first + (last - first) * i / kProbes;
+    if ((i == 0 && first_ok) || (i == kProbes && last_ok) || (i > 0 && i < kProbes && refines_at(*part, t)))
+      good.push_back(t);
+  }
+  if (good.empty()) return nullptr;
+  const double lo = first_ok ? first : refinable_limit(*part, first, good.front());
+  const double hi = last_ok ? last : refinable_limit(*part, last, good.back());
+  if (!(hi > lo)) return nullptr;
+  auto trimmed = std::make_shared<IntersectionCurve>(part->first_surface(), part->second_surface(),
+                                                     part->to_occt(), lo, hi);
+  if (!refines_at(*trimmed, lo) || !refines_at(*trimmed, hi)) return nullptr;
+  return trimmed;
+}
+
 BBox IntersectionCurve::bbox() const {
   Bnd_Box box;
   BndLib_Add3dCurve::AddOptimal(GeomAdaptor_Curve(seed_, first_, last_), 0.0, box);

@@ -56,4 +56,11 @@ class IntersectionCurve final : public CurveGeometry {
   bool periodic_;
 };
 
+/// The part itself when both its ends can be refined onto the two surfaces;
+/// otherwise the part with each failing end moved inwards to where refining
+/// starts to succeed (bisection to 2^-40 of the range): the ends of a section
+/// that runs into a singular point (a node, where the surfaces touch) or an
+/// unrefinable seam. nullptr when no sample of the part can be refined.
+std::shared_ptr<const IntersectionCurve> refinable_stretch(std::shared_ptr<const IntersectionCurve> part);
+
 }  // namespace c3d

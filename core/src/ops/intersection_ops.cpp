@@ -1,5 +1,6 @@
 // `intersect`: the index-th part of the intersection of two objects. Closed
-// forms for lines, planes and spheres; otherwise OpenCASCADE finds the parts
+// forms for lines, planes and spheres, a curve's own jets against a plane;
+// otherwise OpenCASCADE finds the parts
 // (section edges or points) and each is evaluated exactly on the two objects.
 // Once created, the object follows its branch: the part nearest to where it
 // was, never the index-th of a new ordering.
@@ -21,6 +22,7 @@
 #include "geometry/occt_convert.h"
 #include "geometry/sweep_surfaces.h"
 #include "ops/analytic_intersections.h"
+#include "ops/curve_plane_intersection.h"
 #include "ops/field_specs.h"
 #include "ops/geometry_checks.h"
 #include "ops/intersection_parts.h"
@@ -107,7 +109,8 @@ std::vector<Value> intersect_surfaces(const Value& a, const Value& b) {
     double first, last;
     opencascade::handle<Geom_Curve> seed = BRep_Tool::Curve(e, first, last);
     if (!s1 || !s2 || seed.IsNull()) continue;
-    parts.push_back(CurveValue{std::make_shared<IntersectionCurve>(s1, s2, seed, first, last)});
+    auto part = refinable_stretch(std::make_shared<IntersectionCurve>(s1, s2, seed, first, last));
+    if (part) parts.push_back(CurveValue{std::move(part)});
   }
   return parts;
 }
@@ -197,6 +200,10 @@ bool is_curve_like(const Value& v) { return kCurveKinds.contains(kind_of(v)); }
 
 std::vector<Value> all_parts_unsorted(const Value& a, const Value& b) {
   if (auto parts = intersect_analytic(a, b)) return *parts;
+  if (auto* plane = std::get_if<PlaneValue>(&b); plane && is_curve_like(a))
+    if (auto parts = intersect_curve_plane(a, *plane)) return *parts;
+  if (auto* plane = std::get_if<PlaneValue>(&a); plane && is_curve_like(b))
+    if (auto parts = intersect_curve_plane(b, *plane)) return *parts;
   if (is_surface_like(a) && is_surface_like(b)) return intersect_surfaces(a, b);
   if (is_curve_like(a) && is_surface_like(b)) return intersect_curve_surface(a, b);
   if (is_surface_like(a) && is_curve_like(b)) return intersect_curve_surface(b, a);
@@ -240,6 +247,7 @@ Value build_intersect(const BuildInputs& in) {
 
 void register_intersection_ops(OperationRegistry& r) {
   r.add({.name = "intersect", .menu = Menu::Intersect, .result = Kind::Curve,
+         .results = {Kind::Point, Kind::Line, Kind::Circle, Kind::Ellipse, Kind::Curve},
          .fields = {ref_list("of", KindSet{Kind::Line} | kCurveKinds | kSurfaceKinds, 2, 2,
                              "two objects"),
                     settable(defaulted(integer("index", 0, 1000, "which part (modulo the number of parts), default 0"), int64_t{0}))},

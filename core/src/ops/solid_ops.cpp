@@ -137,6 +137,7 @@ void register_solid_ops(OperationRegistry& r) {
          .build = [](const BuildInputs& in) { return boolean<BRepAlgoAPI_Common>(in, "intersection"); },
          .help = "Common part of two solids."});
   r.add({.name = "slice", .menu = Menu::Intersect, .result = Kind::Surface,
+         .results = {Kind::Curve, Kind::Surface},
          .fields = {ref("object", KindSet{Kind::Surface, Kind::Sphere, Kind::Solid},
                         "a surface or a solid"),
                     ref("plane", kPlane)},
@@ -146,6 +147,7 @@ void register_solid_ops(OperationRegistry& r) {
   onto.choices = {"xy", "xz", "yz"};
   onto.help = "\"xy\", \"xz\", \"yz\" or a plane";
   r.add({.name = "project", .menu = Menu::Transform, .result = Kind::Curve,
+         .results = {Kind::Point, Kind::Line, Kind::Curve},
          .fields = {ref("object", KindSet{Kind::Point} | kCurveKinds), onto},
          .build = build_project, .help = "Orthogonal projection onto a plane."});
 }

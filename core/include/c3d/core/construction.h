@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "c3d/core/user_tool.h"
 
 namespace c3d {
+
+struct ReferenceTarget;
 
 /// What a command did.
 struct CommandOutcome {
@@ -108,6 +111,8 @@ class Construction {
   /// Folds a move into the previous entry when both belong to the same drag.
   bool merge_into_drag(HistoryEntry& entry);
   int slot_of(const nlohmann::json& command, const char* field) const;
+  /// A live object as a command's field may reference it (command_parser.h).
+  std::optional<ReferenceTarget> reference_target(const std::string& id) const;
 
   const OperationRegistry& registry_;
   std::vector<Slot> slots_;

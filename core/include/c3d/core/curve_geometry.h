@@ -58,6 +58,10 @@ class CurveGeometry {
   /// Parameters inside the range where a derivative may jump (B-spline knots);
   /// quadratures split there.
   virtual std::vector<double> breakpoints() const { return {}; }
+  /// How many samples over the whole range a search needs so that no two
+  /// nearest points or roots fall between neighbours (nearest_parameter,
+  /// a plane's intersection).
+  virtual int search_samples() const { return 64; }
 
   /// Arc length over the whole range (closed form or Gauss-Legendre on |x'|).
   virtual double length() const;
@@ -78,10 +82,6 @@ class CurveGeometry {
   mutable BBox bbox_;
   mutable double length_ = 0;
   mutable std::string length_error_;
-
- protected:
-  /// Number of samples per unit of parameter range used by the default search.
-  virtual int search_samples() const { return 64; }
 };
 
 using CurvePtr = std::shared_ptr<const CurveGeometry>;

@@ -46,6 +46,7 @@ class KindSet {
     s.bits_ = bits_ | o.bits_;
     return s;
   }
+  constexpr bool intersects(KindSet o) const { return (bits_ & o.bits_) != 0; }
   /// "a curve, circle or line" style list for messages.
   std::string describe() const;
 

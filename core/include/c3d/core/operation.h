@@ -38,6 +38,13 @@ struct OperationSpec {
   std::string title;
   Menu menu = Menu::Construct;
   Kind result;  // declared kind (what an undefined object reports)
+  /// Every kind the operation can produce, when its inputs decide (a point
+  /// projects to a point, a curve to a curve; an intersection is a point, a
+  /// line, a circle or a curve). An object of it that is undefined may then
+  /// be referenced where any of these is expected; its evaluation decides,
+  /// and a dependent given the wrong kind is undefined with the reason.
+  /// Empty: the result is always `result`.
+  KindSet results;
   std::vector<FieldSpec> fields;
   /// Alternative groups: exactly one alternative of each group must be given;
   /// an alternative is a set of field names ({"through"} or {"center","point"}).
