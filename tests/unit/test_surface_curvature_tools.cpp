@@ -313,12 +313,11 @@ TEST(NormalSection, DefinedUpToWhereItsSectionCanNoLongerBeRefined) {
   const auto& c = *std::get<CurveValue>(s.value_of("ns")).curve;
   EXPECT_LT((c.nearest_point(s.point("P")) - s.point("P")).norm(), 1e-9);
   const Vec3 plane_normal = pc.normal.cross(std::cos(t) * pc.dir1 + std::sin(t) * pc.dir2).normalized();
-  const SurfacePtr torus = as_surface(s.value_of("torus"));
   for (int k = 0; k <= 16; ++k) {
     const Vec3 q = c.point(c.first_parameter() + (c.last_parameter() - c.first_parameter()) * k / 16);
     EXPECT_NEAR((q - s.point("P")).dot(plane_normal), 0.0, 1e-9) << k;
-    const Vec2 uv = torus->nearest_uv(q);
-    EXPECT_LT((torus->point(uv.x(), uv.y()) - q).norm(), 1e-9) << k;
+    // On the torus: (sqrt(x^2 + y^2) - R)^2 + z^2 = r^2.
+    EXPECT_NEAR(std::hypot(std::hypot(q.x(), q.y()) - kR, q.z()), kr, 1e-9) << k;
   }
   s.c.apply(json{{"op", "curvature"}, {"id", "kn"}, {"curve", "ns"}, {"point", "P"}});
   const double euler = pc.k1 * std::cos(t) * std::cos(t) + pc.k2 * std::sin(t) * std::sin(t);

@@ -40,6 +40,20 @@ double bracketed_root(const G& g_and_dg, double a, double b, double ga) {
   return t;
 }
 
+/// Newton on g from t, each step kept within [lo, hi]; t itself when a step
+/// would not bring g closer to zero.
+template <class G>
+double polished_root(const G& g_and_dg, double t, double lo, double hi) {
+  auto [g, dg] = g_and_dg(t);
+  for (int it = 0; it < 20 && g != 0 && dg != 0; ++it) {
+    const double next = std::clamp(t - g / dg, lo, hi);
+    const auto [gn, dgn] = g_and_dg(next);
+    if (!(std::abs(gn) < std::abs(g))) break;
+    t = next, g = gn, dg = dgn;
+  }
+  return t;
+}
+
 /// Sample parameters: each span between breakpoints gets the curve's search
 /// density, so that two roots rarely share one sample interval.
 std::vector<double> sample_parameters(const CurveGeometry& c) {
@@ -79,11 +93,15 @@ std::optional<std::vector<Value>> intersect_curve_plane(const Value& curve, cons
     const auto j = d.jet(t);
     return std::pair{j[1], j[2]};
   };
+  const auto near_zero = [&](double f) { return std::abs(f) <= tol; };
   for (std::size_t i = 0; i < ts.size(); ++i) {
-    if (js[i][0] == 0) roots.push_back(ts[i]);
+    // A sample on the plane (an end of the curve on it, a root that rounding
+    // puts on either side): Newton from it, kept to its neighbours.
+    if (near_zero(js[i][0]))
+      roots.push_back(polished_root(f_df, ts[i], ts[i == 0 ? 0 : i - 1], ts[i + 1 == ts.size() ? i : i + 1]));
     if (i + 1 == ts.size()) break;
     const double fa = js[i][0], fb = js[i + 1][0];
-    if (fa != 0 && fb != 0 && (fa < 0) != (fb < 0)) {
+    if (!near_zero(fa) && !near_zero(fb) && (fa < 0) != (fb < 0)) {
       roots.push_back(bracketed_root(f_df, ts[i], ts[i + 1], fa));
     } else if ((js[i][1] < 0) != (js[i + 1][1] < 0) && js[i][1] != 0 && js[i + 1][1] != 0) {
       // |f| has an extremum inside: a touching point if f vanishes there.
