@@ -84,6 +84,7 @@ std::shared_ptr<Room> Classroom::open_room(const RoomEntry& e) {
     for (const auto& g : it->second->exercise.given) c.given.push_back(ordered_json(g));
     c.self_check = it->second->exercise.self_check.allowed;
     c.max_checks = it->second->exercise.self_check.max_checks;
+    c.forbidden = it->second->exercise.forbidden_ops;
     c.check_requested = [this] {
       check_wanted_ = true;
       grade_cv_.notify_all();

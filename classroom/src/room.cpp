@@ -27,6 +27,7 @@ interaction::InteractionOptions layer_options(const RoomConfig& c) {
   o.first_seq = static_cast<int64_t>(c.given.size()) + 1;
   o.self_check = c.self_check;
   o.max_checks = c.max_checks;
+  o.forbidden = c.forbidden;
   // A drag's moves carry no state hash (the whole construction's hash costs
   // milliseconds per pen sample, docs/benchmarks.md "Interaction"); the next
   // other command's hash verifies the state after the drag.

@@ -10,12 +10,11 @@
 
 namespace c3d::interaction {
 
+double detail::run_seconds(int speed_exponent) { return std::ldexp(4.0, -speed_exponent); }
+
 using detail::ordered_json;
 
 namespace {
-
-/// A run takes this long over its whole range from the PIP.
-constexpr double kRunSeconds = 4;
 
 struct Target {
   std::string id, field;
@@ -109,8 +108,8 @@ void InteractionLayer::Impl::press_animate(LayerOutput& out, double t, UserState
   a.id = target->id;
   a.field = target->field;
   a.integer = target->integer;
-  a.run = make_animation_run(target->from, target->to, (target->to - target->from) / kRunSeconds, mode, t,
-                             target->current);
+  a.run = make_animation_run(target->from, target->to, (target->to - target->from) / detail::run_seconds(u.speed_exponent),
+                             mode, t, target->current);
   a.token = "anim" + std::to_string(u.user) + ":" + std::to_string(++u.animations);
   a.last_t = t;
   u.animation = a;
@@ -159,6 +158,33 @@ void InteractionLayer::Impl::animate(LayerOutput& out, double t) {
       set_status(out, t, u, "animation ended", false);
     }
   }
+}
+
+void InteractionLayer::Impl::press_speed(LayerOutput& out, double t, UserState& u, int step) {
+  const int k = std::clamp(u.speed_exponent + step, detail::kMinSpeedExponent, detail::kMaxSpeedExponent);
+  const double seconds = detail::run_seconds(k);
+  if (k == u.speed_exponent) {
+    set_status(out, t, u,
+               std::string(step > 0 ? "Faster" : "Slower") + ": the animation is at its " +
+                   (step > 0 ? "fastest" : "slowest") + " (the whole range in " + detail::format_number(seconds) + " s)",
+               true);
+    return;
+  }
+  u.speed_exponent = k;
+  ordered_json data = {{"user", u.user}, {"phase", "speed"}, {"seconds", seconds}};
+  std::string text = "animation speed: the whole range in " + detail::format_number(seconds) + " s";
+  if (u.animation) {
+    // The running run goes on from where it is now, in its direction, at the new speed.
+    UserState::Animation& a = *u.animation;
+    a.run = a.run.rebased(t, (a.run.to - a.run.from) / seconds);
+    data["id"] = a.id;
+    data["field"] = a.field;
+    data["speed"] = a.run.speed;
+    data["token"] = a.token;
+    text += " (" + a.id + ": " + detail::format_number(a.run.speed) + " per s)";
+  }
+  emit(out, t, "animation", std::move(data));
+  set_status(out, t, u, text, false);
 }
 
 void InteractionLayer::Impl::stop_animation(LayerOutput& out, double t, UserState& u, const std::string& reason) {

@@ -40,6 +40,7 @@ void LayerOutput::append(LayerOutput&& o) {
 
 InteractionLayer::Impl::Impl(Construction& construction, InteractionOptions o)
     : c(construction), opt(o), layout(construction.registry()), index(o.pick_radius) {
+  layout.set_forbidden(opt.forbidden);
   sync_tools();
 }
 
@@ -74,6 +75,11 @@ void InteractionLayer::Impl::add_attributes(const UserState& u, ordered_json& cm
 
 std::optional<CommandOutcome> InteractionLayer::Impl::apply(LayerOutput& out, double t,
                                                             UserState& u, ordered_json cmd) {
+  // A forbidden operation has no button; point mode and Frenet must not make one either.
+  if (const auto op = cmd.find("op"); op != cmd.end() && op->is_string() && layout.is_forbidden(op->get<std::string>())) {
+    set_status(out, t, u, "'" + op->get<std::string>() + "' is not offered in this exercise", true);
+    return std::nullopt;
+  }
   stop_animations_for(out, t, cmd);
   CommandOutcome outcome;
   try {
@@ -297,6 +303,7 @@ UserView InteractionLayer::view(int64_t user) const {
   v.hidden_layers = u.hidden_layers;
   v.slider_values = u.slider_values;
   if (u.animation) v.animating = u.animation->id;
+  v.animation_seconds = detail::run_seconds(u.speed_exponent);
   v.checks = u.checks;
   return v;
 }

@@ -69,9 +69,14 @@ struct UserState {
   };
   std::optional<Animation> animation;
   int64_t animations = 0;   // runs started (numbers the tokens)
+  int speed_exponent = 0;   // Slower/Faster: a run covers its range in 4 / 2^k s, k in [-3, 3]
   std::string last_slider;  // field of the slider pressed last ("" none)
   int64_t checks = 0;       // self-checks asked
 };
+
+/// Seconds a run takes over its whole range at speed exponent k: 4 / 2^k (exact, a power of two).
+double run_seconds(int speed_exponent);
+inline constexpr int kMinSpeedExponent = -3, kMaxSpeedExponent = 3;
 
 /// A number for the status line: shortest round-trip form, at most 6 significant digits.
 std::string format_number(double v);
@@ -153,6 +158,8 @@ struct InteractionLayer::Impl {
   /// Issues every running animation's set for time t (once per new sample time).
   void animate(LayerOutput& out, double t);
   void stop_animation(LayerOutput& out, double t, UserState& u, const std::string& reason);
+  /// Slower (-1) / Faster (+1): the user's animation speed, the running run's too.
+  void press_speed(LayerOutput& out, double t, UserState& u, int step);
   /// Before a command: animations other than the one issuing it stop, so a run stays one undo step.
   void stop_animations_for(LayerOutput& out, double t, const ordered_json& cmd);
   void press_check(LayerOutput& out, double t, UserState& u);

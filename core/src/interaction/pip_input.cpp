@@ -350,6 +350,10 @@ void InteractionLayer::Impl::press_system(LayerOutput& out, double t, UserState&
     case SystemButton::Check:
       press_check(out, t, u);
       return;
+    case SystemButton::Slower:
+    case SystemButton::Faster:
+      press_speed(out, t, u, b == SystemButton::Faster ? 1 : -1);
+      return;
     case SystemButton::LayerAssign: {
       if (u.selection.empty()) {
         set_status(out, t, u, "To layer: select the objects to move first", true);

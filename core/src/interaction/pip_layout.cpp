@@ -52,12 +52,16 @@ constexpr SystemInfo kSystem[kSystemButtonCount] = {
     {SystemButton::Animate, "animate", "Animate",
      "Starts or stops an animation: the selected point glued to a curve runs along it (or the "
      "selected helix or sweep runs its last-used slider's range), back and forth, the whole range "
-     "in 4 seconds. A whole run is one step for Undo."},
+     "in 4 seconds (Slower and Faster change that). A whole run is one step for Undo."},
     {SystemButton::AnimateOnce, "animate_once", "Run once",
      "Like Animate, but runs once from the start of the range to its end, then stops."},
     {SystemButton::Check, "check", "Check",
      "Asks whether your construction solves the exercise's tasks: per task done or not yet, "
      "with a hint (only in exercises that allow checks; they may limit how many)."},
+    {SystemButton::Slower, "slower", "Slower",
+     "Halves the animation speed, also of the animation running now (down to a whole range in 32 seconds)."},
+    {SystemButton::Faster, "faster", "Faster",
+     "Doubles the animation speed, also of the animation running now (up to a whole range in half a second)."},
 };
 
 std::string number_text(double v) {
@@ -114,7 +118,19 @@ void PipLayout::set_tools(const std::vector<const UserTool*>& tools) {
   auto& list = tool_buttons_;
   list.clear();
   for (const UserTool* t : tools)
-    list.push_back({t->op.get(), std::nullopt, "op:" + t->name, std::nullopt, label_of(t->name, std::nullopt)});
+    if (!is_forbidden(t->name)) list.push_back({t->op.get(), std::nullopt, "op:" + t->name, std::nullopt, label_of(t->name, std::nullopt)});
+}
+
+void PipLayout::set_forbidden(const std::vector<std::string>& names) {
+  forbidden_ = names;
+  std::sort(forbidden_.begin(), forbidden_.end());
+  for (auto& list : buttons_)
+    std::erase_if(list, [&](const OpButton& b) { return is_forbidden(b.op->name); });
+  std::erase_if(tool_buttons_, [&](const OpButton& b) { return is_forbidden(b.op->name); });
+}
+
+bool PipLayout::is_forbidden(std::string_view name) const {
+  return std::binary_search(forbidden_.begin(), forbidden_.end(), name, std::less<>());
 }
 
 const std::vector<OpButton>& PipLayout::buttons(Menu m) const {
@@ -168,12 +184,15 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
   const Rect sys = G::kSystem, act = G::kActions;
   const int sys_rows = (G::kColumnButtons + G::kSystemColumns - 1) / G::kSystemColumns;
   const double sw = (sys.x1 - sys.x0) / G::kSystemColumns, sh = (sys.y1 - sys.y0) / sys_rows;
-  const double aw = (act.x1 - act.x0) / (kSystemButtonCount - G::kColumnButtons);
+  const double aw = (act.x1 - act.x0) / G::kActionButtons;
+  const Rect spd = G::kSpeed;
+  const double pw = (spd.x1 - spd.x0) / (kSystemButtonCount - G::kColumnButtons - G::kActionButtons);
   for (int i = 0; i < kSystemButtonCount; ++i) {
     const int r = i / G::kSystemColumns, c = i % G::kSystemColumns, k = i - G::kColumnButtons;
-    const Rect rect = i < G::kColumnButtons
-                          ? Rect{sys.x0 + c * sw, sys.y1 - (r + 1) * sh, sys.x0 + (c + 1) * sw, sys.y1 - r * sh}
-                          : Rect{act.x0 + k * aw, act.y0, act.x0 + (k + 1) * aw, act.y1};
+    const int p = k - G::kActionButtons;
+    const Rect rect = i < G::kColumnButtons ? Rect{sys.x0 + c * sw, sys.y1 - (r + 1) * sh, sys.x0 + (c + 1) * sw, sys.y1 - r * sh}
+                      : p < 0               ? Rect{act.x0 + k * aw, act.y0, act.x0 + (k + 1) * aw, act.y1}
+                                            : Rect{spd.x0 + p * pw, spd.y0, spd.x0 + (p + 1) * pw, spd.y1};
     Widget w{WidgetType::SystemButton, std::string("sys:") + kSystem[i].name, rect};
     w.system = kSystem[i].button;
     w.label = kSystem[i].label;

@@ -60,6 +60,15 @@ InteractionOptions recorded_interaction_options(const journal::SessionHeader& he
   o.first_seq = integer_option(*io, "first_seq", o.first_seq, 1, int64_t{1} << 53);
   o.self_check = bool_option(*io, "self_check", o.self_check);
   o.max_checks = integer_option(*io, "max_checks", o.max_checks, 0, 1000000);
+  if (const ordered_json* f = member(*io, "forbid")) {
+    // Without the list a session keeps the full PIP (sessions recorded before exercises could forbid).
+    if (!f->is_array()) throw Error("the header's interaction option 'forbid' must be a list of operation or tool names (got " + f->dump() + ")");
+    for (const auto& n : *f) {
+      if (!n.is_string() || n.get<std::string>().empty())
+        throw Error("the header's interaction option 'forbid' must be a list of operation or tool names (got " + n.dump() + " in it)");
+      o.forbidden.push_back(n.get<std::string>());
+    }
+  }
   return o;
 }
 

@@ -125,6 +125,9 @@ ordered_json header_fields(const Script& script, const SynthOptions& o) {
         {"first_seq", io.first_seq}}},
   };
   // Only when changed, so that sessions at the default keep their bytes.
+  if (!io.forbidden.empty()) fields["interaction"]["forbid"] = io.forbidden;
+  if (io.self_check) fields["interaction"]["self_check"] = true;
+  if (io.max_checks > 0) fields["interaction"]["max_checks"] = io.max_checks;
   if (o.viewing_distance != SynthOptions().viewing_distance) fields["viewing_distance"] = o.viewing_distance;
   if (o.header_extra.is_object())
     for (auto it = o.header_extra.begin(); it != o.header_extra.end(); ++it)

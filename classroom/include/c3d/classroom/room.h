@@ -58,6 +58,8 @@ struct RoomConfig {
   /// the classroom's grading thread answers (answer_checks).
   bool self_check = false;
   int64_t max_checks = 0;  // per user, 0: no limit
+  /// The exercise's forbidden operations and tools: not on the PIP.
+  std::vector<std::string> forbidden;
   /// Called (with the room's lock held: it must not block or call the room)
   /// when a user asks for a check.
   std::function<void()> check_requested;

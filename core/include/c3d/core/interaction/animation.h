@@ -26,13 +26,22 @@ struct AnimationRun {
   AnimationMode mode = AnimationMode::Bounce;
   double start_t = 0;      // session time of the start
   double start_value = 0;  // value at start_t (Once: from)
+  /// The distance already run at start_t, unfolded: start_value - from for a
+  /// fresh run; a run whose speed changed (rebased) keeps its direction by it
+  /// (Bounce: in [0, 2 (to - from)), beyond to - from it runs back).
+  double start_offset = 0;
 
   /// The value at session time t >= start_t. Bounce: the run unfolded,
-  /// d = start_value - from + speed (t - start_t), reflected into the range
-  /// with period 2 (to - from). Once: min(from + speed (t - start_t), to).
+  /// d = start_offset + speed (t - start_t), reflected into the range with
+  /// period 2 (to - from). Once: min(from + start_offset + speed (t - start_t), to).
   double value_at(double t) const;
   /// Once: whether the run has reached its end by t. Bounce never ends.
   bool finished_at(double t) const;
+  /// The same run going on from session time t at another speed: its value
+  /// and direction at t are this run's (value_at(t) equal to the bit), later
+  /// values a closed form of t and the new speed. Throws c3d::Error for a
+  /// speed that is not positive and finite.
+  AnimationRun rebased(double t, double new_speed) const;
 };
 
 /// A run starting at `start_t` from `current` (clamped into the range; Once starts at `from`).

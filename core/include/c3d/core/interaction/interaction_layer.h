@@ -40,7 +40,8 @@
 // "frenet" {user, id, visible}, "drag" {user, id, token, phase},
 // "slider" {user, field, value}, "layer" {user, active, hidden},
 // "gaze" {user, position, direction, up}, "animation" {user, id, field,
-// phase: "start" (mode, speed, from, to, token) | "stop" (reason, token)},
+// phase: "start" (mode, speed, from, to, token) | "speed" (speed, seconds, token?) |
+// "stop" (reason, token)},
 // "check_request" {user, n, left?}, "check" {user, n, graded, done, total, tasks, left?}.
 //
 // Animation (Animate / Run once): from the press on, every sample with a later
@@ -84,6 +85,11 @@ struct InteractionOptions {
   bool self_check = false;
   /// Checks each user may ask (0: no limit).
   int64_t max_checks = 0;
+  /// Operations and user tools the session's exercise forbids ("forbid"):
+  /// their buttons are not on the PIP (the other buttons move up, so the
+  /// header must record the list for a replay of the samples), and a command
+  /// of one (point mode's point, Frenet's frame) is refused on the status line.
+  std::vector<std::string> forbidden;
 };
 
 /// What one input did.
@@ -117,6 +123,7 @@ struct UserView {
   std::map<std::string, double, std::less<>> slider_values;
   std::string color;              // user_color(user)
   std::optional<std::string> animating;  // id of the object the user's animation runs
+  double animation_seconds = 4;   // a run covers its range in this time (Slower, Faster: 0.5 ... 32)
   int64_t checks = 0;             // self-checks asked
 };
 

@@ -14,13 +14,14 @@
 //              | 4 columns; the Transform menu's sliders | but |
 //              | in its two bottom rows                  | tons|
 //      -0.09   +-----------------------------------------+-----+
-//              | status line                  | Animate|Once|Check|
-//      -0.12   +------------------------------+----------------+
-//            x = -0.17                       0.02       0.11  0.17
+//              | status line           | - | + | Animate|Once|Check|
+//      -0.12   +-----------------------+---+---+----------------+
+//            x = -0.17              -0.04     0.02       0.11  0.17
 //
 // The system column keeps the twelve buttons it has always had where they
 // were (recorded sessions press them there); the later ones (Animate, Run
-// once, Check) sit at the status line's right end.
+// once, Check) sit at the status line's right end, and left of them the
+// animation's Slower and Faster (- +), taken from the status line.
 //
 // Widget names (used in UI events and by tests): "menu_left", "menu_right",
 // "tab:<menu>", "op:<operation>" (and "op:<operation>:<choice>" for a choice
@@ -53,9 +54,11 @@ struct PanelGeometry {
   static constexpr Rect kMenuBar{-0.17, 0.05, 0.11, 0.08};
   static constexpr Rect kWork{-0.17, -0.09, 0.11, 0.05};
   static constexpr Rect kSystem{0.11, -0.09, 0.17, 0.08};
-  static constexpr Rect kStatus{-0.17, -0.12, 0.02, -0.09};
+  static constexpr Rect kStatus{-0.17, -0.12, -0.04, -0.09};
   static constexpr Rect kActions{0.02, -0.12, 0.17, -0.09};  // the system buttons after the column's twelve
+  static constexpr Rect kSpeed{-0.04, -0.12, 0.02, -0.09};   // Slower, Faster: the animation's speed
   static constexpr int kColumnButtons = 12;
+  static constexpr int kActionButtons = 3;  // Animate, Run once, Check
   static constexpr int kVisibleMenus = 4;
   static constexpr int kWorkColumns = 4, kWorkRows = 5;
   static constexpr int kSystemColumns = 2;
@@ -85,8 +88,10 @@ enum class SystemButton : uint8_t {
   Animate,      // start (back and forth) or stop the animation of the selected glued point or slider field
   AnimateOnce,  // start (once through the range) or stop it
   Check,        // self-check: ask the grader about the construction (exercises that allow it)
+  Slower,       // halve the animation speed (of the running animation too)
+  Faster,       // double it
 };
-inline constexpr int kSystemButtonCount = 15;
+inline constexpr int kSystemButtonCount = 17;
 std::string_view system_button_name(SystemButton b);  // "point", "frenet", ...
 
 /// A slider of the Transform menu: it sets the field of its name of a
@@ -153,6 +158,11 @@ class PipLayout {
   /// The Tools menu's buttons: one per user tool ("op:<name>"), in definition
   /// order, after its two define buttons. The tools must outlive the layout's use.
   void set_tools(const std::vector<const UserTool*>& tools);
+  /// Operations and user tools whose buttons the layout leaves out (an
+  /// exercise's "forbid": the PIP offers only the others). The menu bar
+  /// stays; the remaining buttons of a menu close up in their order.
+  void set_forbidden(const std::vector<std::string>& names);
+  bool is_forbidden(std::string_view name) const;
 
   /// Every widget on the panel at this scroll offset with this menu open.
   std::vector<Widget> widgets(int offset, std::optional<Menu> open) const;
@@ -164,6 +174,7 @@ class PipLayout {
   std::vector<Menu> bar_;
   std::vector<std::vector<OpButton>> buttons_;  // by Menu
   std::vector<OpButton> tool_buttons_;          // Menu::Tools
+  std::vector<std::string> forbidden_;          // sorted
 };
 
 /// Help note of a widget (the text shown at the top of the PIP while the pen
