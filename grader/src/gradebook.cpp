@@ -38,6 +38,9 @@ CREATE TABLE IF NOT EXISTS process (attempt_id INTEGER NOT NULL REFERENCES attem
 CREATE TABLE IF NOT EXISTS task_process (attempt_id INTEGER NOT NULL REFERENCES attempts(id),
   task_index INTEGER NOT NULL, made_t REAL, correct_t REAL, time_to_correct REAL, time_on_task REAL NOT NULL,
   commands INTEGER NOT NULL, PRIMARY KEY (attempt_id, task_index));
+CREATE TABLE IF NOT EXISTS checks (attempt_id INTEGER NOT NULL REFERENCES attempts(id), user INTEGER NOT NULL,
+  n INTEGER NOT NULL, t REAL NOT NULL, graded INTEGER NOT NULL, done INTEGER NOT NULL, total INTEGER NOT NULL,
+  PRIMARY KEY (attempt_id, user, n, t));
 )sql";
 
 double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
@@ -165,6 +168,7 @@ int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& 
     Statement t(db_, "INSERT INTO task_results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
     Statement pu(db_, "INSERT INTO process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
     Statement pt(db_, "INSERT INTO task_process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    Statement pc(db_, "INSERT OR IGNORE INTO checks VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     for (const auto& r : results) {
       const int64_t student = id_of(db_, "SELECT id FROM students WHERE name = ?1",
                                     "INSERT INTO students (name) VALUES (?1)", {r.student}, {});
@@ -190,6 +194,9 @@ int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& 
             .bind(9, static_cast<int64_t>(u.redos)).bind(10, static_cast<int64_t>(u.drags)).bind(11, u.drag_path)
             .bind(12, static_cast<int64_t>(u.pip_errors)).bind(13, static_cast<int64_t>(u.menu_opens)).bind(14, menus)
             .run();
+        for (const auto& c : u.check_answers)
+          pc.bind(1, attempt).bind(2, u.user).bind(3, c.n).bind(4, c.t).bind(5, static_cast<int64_t>(c.graded))
+              .bind(6, c.done).bind(7, c.total).run();
       }
       for (std::size_t i = 0; i < r.process.tasks.size(); ++i) {
         const TaskProcess& x = r.process.tasks[i];
@@ -224,6 +231,7 @@ std::vector<GradebookEntry> Gradebook::overview() const {
   Statement t(db_, "SELECT name, status, note FROM task_results WHERE attempt_id = ?1 ORDER BY task_index");
   Statement pu(db_, "SELECT count(*), total(time_on_task), total(idle_time), total(commands), total(undos), "
                     "total(redos), total(drags), total(pip_errors) FROM process WHERE attempt_id = ?1");
+  Statement pc(db_, "SELECT n, t, graded, done, total FROM checks WHERE attempt_id = ?1 ORDER BY user, t, n");
   while (s.step()) {
     GradebookEntry g;
     g.student = s.text(0);
@@ -255,6 +263,10 @@ std::vector<GradebookEntry> Gradebook::overview() const {
       p.redos = pu.integer(5);
       p.drags = pu.integer(6);
       p.pip_errors = pu.integer(7);
+      pc.bind(1, s.integer(9));
+      while (pc.step())
+        p.checks.push_back({pc.integer(0), pc.real(1), pc.integer(2) != 0, pc.integer(3), pc.integer(4)});
+      pc.reset();
       g.process = p;
     }
     pu.reset();

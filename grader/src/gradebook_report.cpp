@@ -7,6 +7,7 @@
 #include "c3d/grader/gradebook.h"
 #include "c3d/grader/result_output.h"
 #include "html_text.h"
+#include "process_section.h"
 
 namespace c3d::grader {
 
@@ -51,7 +52,8 @@ void write_gradebook_report(const std::string& gradebook_path, const std::string
     if (e.process)
       o << short_number(e.process->time_on_task) << " s on task, " << short_number(e.process->idle_time) << " s idle; "
         << e.process->commands << " commands, " << e.process->undos << " undo, " << e.process->redos << " redo, "
-        << e.process->drags << " drags, " << e.process->pip_errors << " PIP errors";
+        << e.process->drags << " drags, " << e.process->pip_errors << " PIP errors, " << e.process->checks.size()
+        << " checks" << (e.process->checks.empty() ? "" : " (" + html_escape(check_answers_text(e.process->checks)) + ")");
     o << "</td><td>" << e.attempts << "</td><td>" << e.grading << "</td></tr>\n";
   }
   if (!current.empty()) o << "</table>\n";

@@ -32,6 +32,20 @@ std::string optional_seconds(const std::optional<double>& v) { return v ? second
 
 }  // namespace
 
+std::string check_answers_text(const std::vector<journal::CheckAnswer>& answers) {
+  std::string s;
+  for (const auto& c : answers) {
+    if (!s.empty()) s += ", ";
+    s += std::to_string(c.n) + ": " +
+         (c.graded ? std::to_string(c.done) + "/" + std::to_string(c.total) + " done" : std::string("not graded"));
+  }
+  return s;
+}
+
+namespace {
+
+}  // namespace
+
 std::string timeline_svg(const journal::UserActivity& user, double from, double to) {
   if (user.timeline.empty()) return "";
   if (!(to > from)) to = from + 1;
@@ -74,14 +88,16 @@ std::string process_section_html(const ProcessMetrics& process) {
   std::ostringstream p;
   p << "<h2>How it went</h2>\n<table id=\"process\"><tr><th>user</th><th>time on task</th><th>idle</th>"
        "<th>commands</th><th>undo / redo</th><th>drags (path)</th><th>PIP errors</th><th>menus opened</th>"
-       "<th>timeline</th></tr>\n";
+       "<th>checks</th><th>timeline</th></tr>\n";
   for (const auto& u : process.users) {
     std::string menus;
     for (const auto& m : u.menus) menus += (menus.empty() ? "" : ", ") + m;
     p << "<tr><td>" << u.user << "</td><td>" << seconds_text(u.time_on_task) << "</td><td>" << seconds_text(u.idle_time)
       << "</td><td>" << u.commands << "</td><td>" << u.undos << " / " << u.redos << "</td><td>" << u.drags << " ("
       << short_number(u.drag_path) << " m)</td><td>" << u.pip_errors << "</td><td>" << u.menu_opens
-      << (menus.empty() ? "" : " (" + html_escape(menus) + ")") << "</td><td>" << timeline_svg(u, from, to)
+      << (menus.empty() ? "" : " (" + html_escape(menus) + ")") << "</td><td class=\"checks\">" << u.checks
+      << (u.check_answers.empty() ? "" : " (" + html_escape(check_answers_text(u.check_answers)) + ")") << "</td><td>"
+      << timeline_svg(u, from, to)
       << "</td></tr>\n";
   }
   p << "</table>\n<table id=\"task-process\"><tr><th>task</th><th>object made at</th><th>right from</th>"

@@ -13,6 +13,9 @@ namespace c3d::grader {
 /// PIP errors red (tall). Empty when the user did nothing.
 std::string timeline_svg(const journal::UserActivity& user, double from, double to);
 
+/// A user's self-checks in a line: "1: 0/1 done, 2: 1/1 done" ("not graded" for an answer without grades).
+std::string check_answers_text(const std::vector<journal::CheckAnswer>& answers);
+
 /// The section's HTML (a heading, a table per user with its timeline, a table
 /// of the tasks).
 std::string process_section_html(const ProcessMetrics& process);

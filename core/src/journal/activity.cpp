@@ -144,6 +144,13 @@ struct ActivityCounter::Impl {
       }
     } else if (e.key == "check") {
       ++u.a.checks;
+      CheckAnswer c;
+      c.t = e.t;
+      if (auto n = e.data.find("n"); n != e.data.end() && n->is_number_integer()) c.n = n->get<int64_t>();
+      if (auto g = e.data.find("graded"); g != e.data.end() && g->is_boolean()) c.graded = g->get<bool>();
+      if (auto d = e.data.find("done"); d != e.data.end() && d->is_number_integer()) c.done = d->get<int64_t>();
+      if (auto k = e.data.find("total"); k != e.data.end() && k->is_number_integer()) c.total = k->get<int64_t>();
+      u.a.check_answers.push_back(c);
     } else if (e.key == "animation") {
       if (text_of(e.data, "phase") == "start") ++u.a.animations;
     } else if (e.key == "menu") {
@@ -198,6 +205,13 @@ ordered_json activity_to_json(const UserActivity& a, bool timeline) {
                     {"menus", a.menus},
                     {"idle_time", a.idle_time},
                     {"idle_periods", a.idle_periods}};
+  // Only with checks, so that the figures of sessions without any keep their bytes.
+  if (!a.check_answers.empty()) {
+    ordered_json answers = ordered_json::array();
+    for (const auto& c : a.check_answers)
+      answers.push_back({{"n", c.n}, {"t", c.t}, {"graded", c.graded}, {"done", c.done}, {"total", c.total}});
+    j["check_answers"] = std::move(answers);
+  }
   if (timeline) {
     ordered_json entries = ordered_json::array();
     for (const auto& e : a.timeline) {

@@ -28,6 +28,7 @@ class GradebookError : public Error {
 struct GradebookProcess {
   double time_on_task = 0, idle_time = 0;  // seconds
   int64_t commands = 0, undos = 0, redos = 0, drags = 0, pip_errors = 0;
+  std::vector<journal::CheckAnswer> checks;  // the self-checks' answers (users in order, each by time)
 };
 
 /// One row of the class overview: a student's latest attempt at an exercise.

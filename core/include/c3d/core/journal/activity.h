@@ -46,6 +46,15 @@ struct TimelineEntry {
 };
 std::string_view timeline_kind_name(TimelineEntry::Kind k);
 
+/// One self-check's answer ("check" event): the user's n-th check, when, and
+/// how many of the exercise's tasks it found done.
+struct CheckAnswer {
+  int64_t n = 0;
+  double t = 0;
+  bool graded = false;  // false: the grader could not grade the construction
+  int64_t done = 0, total = 0;
+};
+
 struct UserActivity {
   int64_t user = 0;
   double first_t = 0, last_t = 0;  // first and last activity (session seconds)
@@ -61,6 +70,7 @@ struct UserActivity {
   double drag_path = 0;
   std::size_t pip_errors = 0;      // "status" events with error true
   std::size_t checks = 0;          // self-checks answered ("check" events)
+  std::vector<CheckAnswer> check_answers;  // each of them, in order
   std::size_t animations = 0;      // animation runs ("animation" events of phase start)
   std::size_t menu_opens = 0;      // "menu" events that open a menu other than the one open
   std::vector<std::string> menus;  // the menus opened, each once, in the order first opened
