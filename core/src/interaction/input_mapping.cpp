@@ -285,7 +285,8 @@ std::vector<std::string> alternative_buttons(const OperationSpec& op) {
 std::string describe_inputs(const OperationSpec& op, const std::optional<std::string>& choice,
                             const std::optional<std::string>& alternative) {
   MappingInput sliders;  // every slider "has a value": its fields are mentioned
-  for (const SliderSpec& s : slider_specs()) sliders.values[s.field] = 0;
+  for (const SliderSpec& s : slider_specs())
+    if (s.fills_new_objects) sliders.values[s.field] = 0;
   std::string out;
   std::vector<std::string> seen;
   for (const auto& combo : combinations(op, alternative)) {

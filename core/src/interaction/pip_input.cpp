@@ -40,7 +40,8 @@ MappingInput InteractionLayer::Impl::mapping_input(
   MappingInput in;
   in.selection = selected_objects(u);
   in.row_ends = u.row_ends;
-  for (const auto& [k, v] : u.slider_values) in.values[k] = v;
+  for (const SliderSpec& s : slider_specs())
+    if (s.fills_new_objects) in.values[s.field] = u.slider_values.at(s.field);
   in.choice = choice;
   in.alternative = alternative;
   return in;

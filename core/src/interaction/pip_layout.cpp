@@ -91,6 +91,7 @@ const std::vector<SliderSpec>& slider_specs() {
   static const std::vector<SliderSpec> specs = {
       {"parameter", -100, 100, 20, 1, 1000, "m/rad"},
       {"angle", 1, 96, 24, 15, 1, "°"},
+      {"scale", 1, 200, 100, 1, 100, "", false},
   };
   return specs;
 }
@@ -155,7 +156,7 @@ bool PipLayout::shows_sliders(Menu m) const {
   for (const OpButton& b : buttons(m))
     for (const FieldSpec& f : b.op->fields)
       for (const SliderSpec& s : slider_specs())
-        if (f.settable && f.name == s.field) return true;
+        if (s.fills_new_objects && f.settable && f.name == s.field) return true;
   return false;
 }
 
@@ -228,9 +229,13 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
     w.label = list[i].label;
     out.push_back(std::move(w));
   }
+  // The first two sliders keep the bottom rows where recorded sessions press
+  // them; later ones sit above them.
+  constexpr int kFirstSliders = 2;
   for (int i = 0; i < slider_rows; ++i) {
     const SliderSpec& s = slider_specs()[i];
-    const double y1 = button_bottom - i * row_h;
+    const int row = i < kFirstSliders ? i + (slider_rows - kFirstSliders) : i - kFirstSliders;
+    const double y1 = button_bottom - row * row_h;
     Widget w{WidgetType::Slider, "slider:" + s.field, {work.x0, y1 - row_h, work.x1, y1}};
     w.slider = &s;
     w.label = s.field;
@@ -262,6 +267,11 @@ std::string help_note(const Widget& w) {
                    "selected in the same order.";
     case WidgetType::Slider: {
       const SliderSpec& s = *w.slider;
+      if (!s.fills_new_objects)
+        return s.field + " (" + number_text(s.value(s.min_step)) + " to " + number_text(s.value(s.max_step)) +
+               " in steps of " + number_text(s.value(s.min_step + 1) - s.value(s.min_step)) +
+               "): sets the " + s.field + " of the selected Dupin indicatrix (the conics' size) or osculating "
+               "paraboloid (the patch's half-size, m) while you drag; new ones start at 1.";
       return s.field + " (" + s.unit + ", " + number_text(s.value(s.min_step)) + " to " +
              number_text(s.value(s.max_step)) + " in steps of " +
              number_text(s.value(s.min_step + 1) - s.value(s.min_step)) +

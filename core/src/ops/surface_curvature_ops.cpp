@@ -69,7 +69,7 @@ Value build_normal_section(const BuildInputs& in) {
 void register_surface_curvature_ops(OperationRegistry& r) {
   r.add({.name = "dupin_indicatrix", .title = "Dupin indicatrix", .menu = Menu::Diffgeo, .result = Kind::Curve,
          .fields = {ref("surface", kSurfaceKinds), ref("point", kPoint, "a point on the surface"),
-                    defaulted(positive("scale", "size factor of the conics (m per sqrt m), default 1"), 1.0)},
+                    settable(defaulted(positive("scale", "size factor of the conics (m per sqrt m), default 1"), 1.0))},
          .build = build_dupin_indicatrix,
          .help = "Conics k1 x^2 + k2 y^2 = +-1 in the tangent plane (ellipse, two hyperbolas or two lines)."});
   r.add({.name = "normal_section", .menu = Menu::Diffgeo, .result = Kind::Curve,
@@ -80,7 +80,7 @@ void register_surface_curvature_ops(OperationRegistry& r) {
                  "at the point is the normal curvature."});
   r.add({.name = "osculating_paraboloid", .menu = Menu::Diffgeo, .result = Kind::Surface,
          .fields = {ref("surface", kSurfaceKinds), ref("point", kPoint, "a point on the surface"),
-                    defaulted(positive("scale", "half-size of the patch over the tangent plane (m), default 1"), 1.0)},
+                    settable(defaulted(positive("scale", "half-size of the patch over the tangent plane (m), default 1"), 1.0))},
          .build = build_osculating_paraboloid,
          .help = "z = (k1 x^2 + k2 y^2)/2 over the tangent plane: second-order contact."});
   r.add({.name = "asymptotic_directions", .menu = Menu::Diffgeo, .result = Kind::Line,

@@ -22,6 +22,12 @@ const SliderSpec* slider_of(const std::string& field) {
   return nullptr;
 }
 
+/// A slider whose value a new object takes (not the scale slider, which only sets).
+const SliderSpec* creating_slider_of(const std::string& field) {
+  const SliderSpec* s = slider_of(field);
+  return s && s->fills_new_objects ? s : nullptr;
+}
+
 /// The value a field has when a command leaves it out, as a number (the
 /// registry's default). The PIP always gives a slider's value, so for a slider
 /// field the script leaves out the student sets the slider to it.
@@ -43,7 +49,7 @@ bool pip_gives(const OperationSpec& op, const FieldSpec& f) {
       return true;
     case FieldType::Number:
     case FieldType::Integer:
-      return slider_of(f.name) || (f.name == "height" && slider_of("parameter") && op.field("parameter")) ||
+      return creating_slider_of(f.name) || (f.name == "height" && slider_of("parameter") && op.field("parameter")) ||
              (f.name == "index" && f.settable);
     default:
       return false;
@@ -63,6 +69,7 @@ bool same_evaluation(const Evaluation& a, const Evaluation& b) {
 
 bool has_slider_field(const ObjectView& o) {
   for (const SliderSpec& s : interaction::slider_specs()) {
+    if (!s.fills_new_objects) continue;
     const int i = o.definition.op->field_index(s.field);
     if (i >= 0 && o.definition.op->fields[i].settable) return true;
   }
@@ -407,7 +414,7 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
         break;
       case FieldType::Number:
       case FieldType::Integer:
-        if (slider_of(f.name)) {
+        if (creating_slider_of(f.name)) {
           sliders[f.name] = v.get<double>();
         } else if (f.name == "height" && slider_of("parameter") && op->field("parameter")) {
           const double c = v.get<double>() / (2 * M_PI);
@@ -431,7 +438,7 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
   // Slider fields the script leaves out take the language's default.
   for (const SliderSpec& s : interaction::slider_specs()) {
     const FieldSpec* f = op->field(s.field);
-    if (!f || sliders.count(s.field)) continue;
+    if (!s.fills_new_objects || !f || sliders.count(s.field)) continue;
     if (auto d = number_default(*f)) sliders[s.field] = *d;
   }
   for (const FieldSpec& f : op->fields)
@@ -442,7 +449,8 @@ void Student::create(const ScriptCommand& sc, int64_t user) {
   for (const auto& id : selection)
     in.selection.push_back({id, session().find(id)->evaluation.kind});
   in.row_ends = rows;
-  for (const auto& [k, v] : layer().view(user).slider_values) in.values[k] = v;
+  for (const auto& [k, v] : layer().view(user).slider_values)
+    if (creating_slider_of(k)) in.values[k] = v;
   for (const auto& [k, v] : sliders) in.values[k] = v;
   in.choice = choice;
   std::optional<std::string> alternative;

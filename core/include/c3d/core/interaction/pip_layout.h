@@ -103,12 +103,19 @@ struct SliderSpec {
   int64_t min_step, max_step, initial_step;
   double numerator, denominator;
   std::string unit;
+  /// Whether new objects take the slider's value (parameter, angle) and the
+  /// slider opens with the menu holding such an operation. The scale slider
+  /// does not: it only sets the scale of a selected Dupin indicatrix or
+  /// osculating paraboloid (new ones keep the language's default), and sits
+  /// in the Transform menu with the others.
+  bool fills_new_objects = true;
   double value(int64_t step) const { return static_cast<double>(step) * numerator / denominator; }
   /// The step nearest to a value (clamped to the range).
   int64_t step_of(double value) const;
 };
 /// parameter: -0.100 .. 0.100 m/rad in steps of 0.001 (initial 0.020);
-/// angle: 15 .. 1440 degrees in steps of 15 (initial 360).
+/// angle: 15 .. 1440 degrees in steps of 15 (initial 360);
+/// scale: 0.01 .. 2.00 in steps of 0.01 (initial 1, the language's default).
 const std::vector<SliderSpec>& slider_specs();
 
 struct Widget {
