@@ -31,15 +31,15 @@ double folded(double a, double b, double start, double speed, double dt) {
   return d <= L ? a + d : b - (d - L);
 }
 
-struct Run {
+struct TimedRun {
   double t0 = 0, speed = 0, stop = 0;
   std::string token;
   std::vector<journal::CommandRecord> sets;
 };
 
 /// The session's first (back-and-forth) run, from its journal.
-Run first_run(const journal::JournalReader& reader) {
-  Run r;
+TimedRun first_run(const journal::JournalReader& reader) {
+  TimedRun r;
   reader.for_each(0, [&](std::size_t, const journal::Record& rec) {
     if (const auto* e = std::get_if<journal::EventRecord>(&rec); e && e->key == "animation") {
       if (e->data["phase"] == "start" && r.token.empty()) {
@@ -64,7 +64,7 @@ struct Frame {
 };
 
 /// Frames at `times` from a fresh player, with the predicted places of P and M.
-std::vector<Frame> frames_at(const std::vector<double>& times, const Run& run, const Camera& cam,
+std::vector<Frame> frames_at(const std::vector<double>& times, const TimedRun& run, const Camera& cam,
                              const DisplayOptions& o) {
   auto reader = journal::open_journal_reader(kSession);
   SessionPlayer player(*reader);
@@ -97,7 +97,7 @@ std::vector<Frame> frames_at(const std::vector<double>& times, const Run& run, c
 
 TEST(RenderAnimation, TheMovingPointIsWhereTheRunPutsItAndTheFramesReplayByteExact) {
   auto reader = journal::open_journal_reader(kSession);
-  const Run run = first_run(*reader);
+  const TimedRun run = first_run(*reader);
   ASSERT_FALSE(run.token.empty());
   ASSERT_GT(run.sets.size(), 300u);
   EXPECT_NEAR(run.speed, std::numbers::pi, 1e-12);  // the whole circle in 2 s

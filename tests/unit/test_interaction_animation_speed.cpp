@@ -78,13 +78,13 @@ TEST(AnimationSpeed, RebasedRunKeepsValueAndDirection) {
 }
 
 /// P runs back and forth at the speed of k Faster (k > 0) or -k Slower presses, for `seconds`.
-struct Run {
+struct TimedRun {
   Construction c;
   InteractionLayer layer;
   Rig rig;
   double t0 = 0, speed = 0, s0 = 0;
   std::vector<journal::CommandRecord> sets;
-  Run(int k, double seconds) : layer(with_circle(c)), rig(layer) {
+  TimedRun(int k, double seconds) : layer(with_circle(c)), rig(layer) {
     rig.start();
     for (int i = 0; i < std::abs(k); ++i) rig.press(k > 0 ? "sys:faster" : "sys:slower");
     rig.select("P");
@@ -102,14 +102,14 @@ struct Run {
 
 TEST(AnimationSpeed, PositionsFollowTheClosedFormAtTwoSpeedsAndReverseAtTheEnds) {
   // Twice as fast: the range in 2 s, reversals at 2 pi (t0 + 2 s), 0 (+4 s), 2 pi (+6 s) in 7 s.
-  Run fast(1, 7);
+  TimedRun fast(1, 7);
   EXPECT_NEAR(fast.speed, kTwoPi / 2, 1e-12);
   EXPECT_EQ(fast.layer.view(0).animation_seconds, 2.0);
   // Half as fast: the range in 8 s, one reversal (at 2 pi, t0 + 8 s) in 11 s.
-  Run slow(-1, 11);
+  TimedRun slow(-1, 11);
   EXPECT_NEAR(slow.speed, kTwoPi / 8, 1e-12);
   EXPECT_EQ(slow.layer.view(0).animation_seconds, 8.0);
-  for (Run* r : {&fast, &slow}) {
+  for (TimedRun* r : {&fast, &slow}) {
     ASSERT_GT(r->sets.size(), 800u);
     double highest = -1, lowest = 10;
     for (const auto& s : r->sets) {
@@ -126,7 +126,7 @@ TEST(AnimationSpeed, PositionsFollowTheClosedFormAtTwoSpeedsAndReverseAtTheEnds)
   EXPECT_EQ(reversals(fast.sets), 3);
   EXPECT_EQ(reversals(slow.sets), 1);
   // The same time after the start, the fast run is 4 times as far (before any end).
-  auto at = [](const Run& r, double dt) {
+  auto at = [](const TimedRun& r, double dt) {
     for (const auto& s : r.sets)
       if (s.t - r.t0 >= dt) return s.command["t"].get<double>();
     return -1.0;

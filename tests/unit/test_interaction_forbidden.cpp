@@ -57,7 +57,7 @@ struct PressWhereMidpointWas {
     const Widget* mid = find_widget(ws, "op:midpoint");
     if (!mid) throw std::runtime_error("the full panel has no midpoint button");
     const Vec2 centre = mid->rect.center();
-    const Vec3 tip = layer.panel_to_world(0, Vec3(centre.x(), centre.y(), 0.005));
+    const Vec3 tip = *layer.panel_to_world(0, Vec3(centre.x(), centre.y(), 0.005));
     rig.move_to(tip);
     rig.pen(tip, true);
     rig.pen(tip, false);

@@ -82,9 +82,10 @@ TEST(ScaleSlider, SetsTheScaleOfTheSelectedIndicatrixAsTheLanguageBuildsIt) {
   rig.select("D");
   ASSERT_EQ(layer.view(0).selection, std::vector<std::string>{"D"});
   rig.open(Menu::Transform);
+  const std::size_t before = rig.log.commands.size();
   press_scale(rig, 50);
-  ASSERT_FALSE(rig.last.commands.empty()) << last_status(rig.last);
-  EXPECT_EQ(rig.last.commands.back().command.dump(), R"({"op":"set","id":"D","scale":0.5})");
+  ASSERT_EQ(rig.log.commands.size(), before + 1) << dump(rig.log);
+  EXPECT_EQ(rig.log.commands.back().command.dump(), R"({"op":"set","id":"D","scale":0.5})");
   EXPECT_EQ(layer.view(0).slider_values.at("scale"), 0.5);
   // The same object as the language's indicatrix of scale 0.5.
   Construction typed;
@@ -113,8 +114,10 @@ TEST(ScaleSlider, SelectingAParaboloidMovesTheSliderToItsScaleAndNewIndicatrices
   ASSERT_EQ(layer.view(0).selection, std::vector<std::string>{"Q"});
   EXPECT_EQ(layer.view(0).slider_values.at("scale"), 0.08);  // the paraboloid's
   rig.open(Menu::Transform);
+  const std::size_t before = rig.log.commands.size();
   press_scale(rig, 20);
-  EXPECT_EQ(rig.last.commands.back().command.dump(), R"({"op":"set","id":"Q","scale":0.2})");
+  ASSERT_EQ(rig.log.commands.size(), before + 1) << dump(rig.log);
+  EXPECT_EQ(rig.log.commands.back().command.dump(), R"({"op":"set","id":"Q","scale":0.2})");
   rig.press("sys:deselect");
   // A new indicatrix from the PIP: no scale field, though the slider is at 0.2.
   rig.select("S");

@@ -17,7 +17,7 @@ TEST(InteractionSelfCheck, TheFirstTwelveSystemButtonsStayWhereRecordedSessionsP
   std::vector<Widget> system;
   for (const Widget& w : layout.widgets(0, std::nullopt))
     if (w.type == WidgetType::SystemButton) system.push_back(w);
-  ASSERT_EQ(system.size(), 15u);
+  ASSERT_EQ(system.size(), 17u);
   const double sw = (G::kSystem.x1 - G::kSystem.x0) / 2, sh = (G::kSystem.y1 - G::kSystem.y0) / 6;
   for (int i = 0; i < 12; ++i) {
     const Rect& r = system[i].rect;
@@ -31,7 +31,18 @@ TEST(InteractionSelfCheck, TheFirstTwelveSystemButtonsStayWhereRecordedSessionsP
     EXPECT_GE(system[i].rect.x0, G::kStatus.x1 - 1e-12);  // beside the status line, not over it
     EXPECT_LE(system[i].rect.x1, G::kActions.x1 + 1e-12);
     EXPECT_EQ(system[i].rect.y0, G::kActions.y0);
+    // Where they were before Slower and Faster came: 5 cm each from x = 0.02.
+    EXPECT_NEAR(system[i].rect.x0, 0.02 + 0.05 * (i - 12), 1e-12);
+    EXPECT_NEAR(system[i].rect.x1, 0.07 + 0.05 * (i - 12), 1e-12);
   }
+  // Slower and Faster: 3 cm each, taken from the status line's right end.
+  EXPECT_EQ(system[15].name, "sys:slower");
+  EXPECT_EQ(system[16].name, "sys:faster");
+  EXPECT_NEAR(system[15].rect.x0, -0.04, 1e-12);
+  EXPECT_NEAR(system[15].rect.x1, -0.01, 1e-12);
+  EXPECT_NEAR(system[16].rect.x0, -0.01, 1e-12);
+  EXPECT_NEAR(system[16].rect.x1, 0.02, 1e-12);
+  EXPECT_EQ(G::kStatus.x1, system[15].rect.x0);
 }
 
 TEST(InteractionSelfCheck, WithoutTheExercisesPermissionCheckIsAnError) {

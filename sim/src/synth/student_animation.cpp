@@ -18,6 +18,7 @@
 
 #include <functional>
 
+#include "c3d/core/interaction/animation.h"
 #include "synth/student.h"
 
 namespace c3d::sim::synth::detail {

@@ -8,7 +8,7 @@ export const PANEL_WIDTH = 0.34;
 export const PANEL_HEIGHT = 0.24;
 const PIXELS_PER_METRE = 3000;
 const HELP_STRIP = [-0.17, 0.08, 0.17, 0.12];
-const STATUS_STRIP = [-0.17, -0.12, 0.02, -0.09];  // its right end holds Animate, Run once, Check
+const STATUS_STRIP = [-0.17, -0.12, -0.04, -0.09];  // right of it: Slower, Faster, Animate, Run once, Check
 
 function validRect(r) {
   return Array.isArray(r) && r.length === 4 && r.every((v) => typeof v === 'number' && Number.isFinite(v));
