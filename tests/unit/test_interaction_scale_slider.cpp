@@ -58,6 +58,12 @@ TEST(ScaleSlider, SitsAboveTheOtherSlidersWhichStayInTheBottomRows) {
   EXPECT_NEAR(find_widget(ws, "slider:angle")->rect.y0, work.y0, 1e-12);
   EXPECT_NEAR(find_widget(ws, "slider:parameter")->rect.y0, work.y0 + row, 1e-12);
   EXPECT_NEAR(find_widget(ws, "slider:scale")->rect.y0, work.y0 + 2 * row, 1e-12);
+  // To the bit as before the scale slider came (recorded sessions press them there).
+  const double old_bottom = work.y0 + 2 * row;
+  EXPECT_EQ(find_widget(ws, "slider:parameter")->rect.y1, old_bottom);
+  EXPECT_EQ(find_widget(ws, "slider:parameter")->rect.y0, old_bottom - row);
+  EXPECT_EQ(find_widget(ws, "slider:angle")->rect.y1, old_bottom - 1 * row);
+  EXPECT_EQ(find_widget(ws, "slider:angle")->rect.y0, old_bottom - 1 * row - row);
   // The eight buttons keep their rows (full height, from the top).
   std::size_t buttons = 0;
   for (const Widget& w : ws)

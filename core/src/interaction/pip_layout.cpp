@@ -230,12 +230,12 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
     out.push_back(std::move(w));
   }
   // The first two sliders keep the bottom rows where recorded sessions press
-  // them; later ones sit above them.
+  // them (their edges computed as they always were, to the bit); later ones sit above them.
   constexpr int kFirstSliders = 2;
+  const double first_top = work.y0 + std::min(slider_rows, kFirstSliders) * row_h;
   for (int i = 0; i < slider_rows; ++i) {
     const SliderSpec& s = slider_specs()[i];
-    const int row = i < kFirstSliders ? i + (slider_rows - kFirstSliders) : i - kFirstSliders;
-    const double y1 = button_bottom - row * row_h;
+    const double y1 = i < kFirstSliders ? first_top - i * row_h : first_top + (i - kFirstSliders + 1) * row_h;
     Widget w{WidgetType::Slider, "slider:" + s.field, {work.x0, y1 - row_h, work.x1, y1}};
     w.slider = &s;
     w.label = s.field;
