@@ -35,6 +35,7 @@ class CheckAnswersTest : public ::testing::Test {
     out << journal::session_record_line(journal::Record(check_event(7.5, 1, 1, 3))) << "\n"
         << journal::session_record_line(journal::Record(circle)) << "\n"
         << journal::session_record_line(journal::Record(check_event(8.5, 2, 2, 3))) << "\n";
+    out.close();
     result = grade_session(prep, session);
     ASSERT_TRUE(result.graded) << result.error;
   }
