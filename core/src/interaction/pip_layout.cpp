@@ -52,12 +52,16 @@ constexpr SystemInfo kSystem[kSystemButtonCount] = {
     {SystemButton::Animate, "animate", "Animate",
      "Starts or stops an animation: the selected point glued to a curve runs along it (or the "
      "selected helix or sweep runs its last-used slider's range), back and forth, the whole range "
-     "in 4 seconds. A whole run is one step for Undo."},
+     "in 4 seconds (Slower and Faster change that). A whole run is one step for Undo."},
     {SystemButton::AnimateOnce, "animate_once", "Run once",
      "Like Animate, but runs once from the start of the range to its end, then stops."},
     {SystemButton::Check, "check", "Check",
      "Asks whether your construction solves the exercise's tasks: per task done or not yet, "
      "with a hint (only in exercises that allow checks; they may limit how many)."},
+    {SystemButton::Slower, "slower", "Slower",
+     "Halves the animation speed, also of the animation running now (down to a whole range in 32 seconds)."},
+    {SystemButton::Faster, "faster", "Faster",
+     "Doubles the animation speed, also of the animation running now (up to a whole range in half a second)."},
 };
 
 std::string number_text(double v) {
@@ -87,6 +91,7 @@ const std::vector<SliderSpec>& slider_specs() {
   static const std::vector<SliderSpec> specs = {
       {"parameter", -100, 100, 20, 1, 1000, "m/rad"},
       {"angle", 1, 96, 24, 15, 1, "°"},
+      {"scale", 1, 200, 100, 1, 100, "", false},
   };
   return specs;
 }
@@ -114,7 +119,19 @@ void PipLayout::set_tools(const std::vector<const UserTool*>& tools) {
   auto& list = tool_buttons_;
   list.clear();
   for (const UserTool* t : tools)
-    list.push_back({t->op.get(), std::nullopt, "op:" + t->name, std::nullopt, label_of(t->name, std::nullopt)});
+    if (!is_forbidden(t->name)) list.push_back({t->op.get(), std::nullopt, "op:" + t->name, std::nullopt, label_of(t->name, std::nullopt)});
+}
+
+void PipLayout::set_forbidden(const std::vector<std::string>& names) {
+  forbidden_ = names;
+  std::sort(forbidden_.begin(), forbidden_.end());
+  for (auto& list : buttons_)
+    std::erase_if(list, [&](const OpButton& b) { return is_forbidden(b.op->name); });
+  std::erase_if(tool_buttons_, [&](const OpButton& b) { return is_forbidden(b.op->name); });
+}
+
+bool PipLayout::is_forbidden(std::string_view name) const {
+  return std::binary_search(forbidden_.begin(), forbidden_.end(), name, std::less<>());
 }
 
 const std::vector<OpButton>& PipLayout::buttons(Menu m) const {
@@ -139,7 +156,7 @@ bool PipLayout::shows_sliders(Menu m) const {
   for (const OpButton& b : buttons(m))
     for (const FieldSpec& f : b.op->fields)
       for (const SliderSpec& s : slider_specs())
-        if (f.settable && f.name == s.field) return true;
+        if (s.fills_new_objects && f.settable && f.name == s.field) return true;
   return false;
 }
 
@@ -168,12 +185,15 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
   const Rect sys = G::kSystem, act = G::kActions;
   const int sys_rows = (G::kColumnButtons + G::kSystemColumns - 1) / G::kSystemColumns;
   const double sw = (sys.x1 - sys.x0) / G::kSystemColumns, sh = (sys.y1 - sys.y0) / sys_rows;
-  const double aw = (act.x1 - act.x0) / (kSystemButtonCount - G::kColumnButtons);
+  const double aw = (act.x1 - act.x0) / G::kActionButtons;
+  const Rect spd = G::kSpeed;
+  const double pw = (spd.x1 - spd.x0) / (kSystemButtonCount - G::kColumnButtons - G::kActionButtons);
   for (int i = 0; i < kSystemButtonCount; ++i) {
     const int r = i / G::kSystemColumns, c = i % G::kSystemColumns, k = i - G::kColumnButtons;
-    const Rect rect = i < G::kColumnButtons
-                          ? Rect{sys.x0 + c * sw, sys.y1 - (r + 1) * sh, sys.x0 + (c + 1) * sw, sys.y1 - r * sh}
-                          : Rect{act.x0 + k * aw, act.y0, act.x0 + (k + 1) * aw, act.y1};
+    const int p = k - G::kActionButtons;
+    const Rect rect = i < G::kColumnButtons ? Rect{sys.x0 + c * sw, sys.y1 - (r + 1) * sh, sys.x0 + (c + 1) * sw, sys.y1 - r * sh}
+                      : p < 0               ? Rect{act.x0 + k * aw, act.y0, act.x0 + (k + 1) * aw, act.y1}
+                                            : Rect{spd.x0 + p * pw, spd.y0, spd.x0 + (p + 1) * pw, spd.y1};
     Widget w{WidgetType::SystemButton, std::string("sys:") + kSystem[i].name, rect};
     w.system = kSystem[i].button;
     w.label = kSystem[i].label;
@@ -209,9 +229,13 @@ std::vector<Widget> PipLayout::widgets(int offset, std::optional<Menu> open) con
     w.label = list[i].label;
     out.push_back(std::move(w));
   }
+  // The first two sliders keep the bottom rows where recorded sessions press
+  // them (their edges computed as they always were, to the bit); later ones sit above them.
+  constexpr int kFirstSliders = 2;
+  const double first_top = work.y0 + std::min(slider_rows, kFirstSliders) * row_h;
   for (int i = 0; i < slider_rows; ++i) {
     const SliderSpec& s = slider_specs()[i];
-    const double y1 = button_bottom - i * row_h;
+    const double y1 = i < kFirstSliders ? first_top - i * row_h : first_top + (i - kFirstSliders + 1) * row_h;
     Widget w{WidgetType::Slider, "slider:" + s.field, {work.x0, y1 - row_h, work.x1, y1}};
     w.slider = &s;
     w.label = s.field;
@@ -243,6 +267,11 @@ std::string help_note(const Widget& w) {
                    "selected in the same order.";
     case WidgetType::Slider: {
       const SliderSpec& s = *w.slider;
+      if (!s.fills_new_objects)
+        return s.field + " (" + number_text(s.value(s.min_step)) + " to " + number_text(s.value(s.max_step)) +
+               " in steps of " + number_text(s.value(s.min_step + 1) - s.value(s.min_step)) +
+               "): sets the " + s.field + " of the selected Dupin indicatrix (the conics' size) or osculating "
+               "paraboloid (the patch's half-size, m) while you drag; new ones start at 1.";
       return s.field + " (" + s.unit + ", " + number_text(s.value(s.min_step)) + " to " +
              number_text(s.value(s.max_step)) + " in steps of " +
              number_text(s.value(s.min_step + 1) - s.value(s.min_step)) +
