@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "c3d/core/state_hash.h"
+#include "c3d/core/value_fields.h"
 #include "command_parser.h"
 
 namespace c3d {
@@ -196,63 +197,76 @@ std::optional<json> encode_plain(const Value& value) {
   return std::visit(
       [](const auto& x) -> std::optional<json> {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, PointValue>) return json::array({vec(x.point)});
-        else if constexpr (std::is_same_v<T, LineValue>) {
-          json a = json::array({vec(x.point), vec(x.direction)});
-          if (x.segment) {
-            a.push_back(vec(x.segment->first));
-            a.push_back(vec(x.segment->second));
-          }
+        if constexpr (is_plain_value_v<T>) {
+          json a = json::array();
+          for_each_field(x, [&](const auto&, const auto& m) {
+            using M = std::decay_t<decltype(m)>;
+            if constexpr (std::is_same_v<M, Vec3>) {
+              a.push_back(vec(m));
+            } else if constexpr (std::is_same_v<M, Segment>) {
+              if (m) {
+                a.push_back(vec(m->first));
+                a.push_back(vec(m->second));
+              }
+            } else {
+              a.push_back(m);
+            }
+          });
           return a;
-        } else if constexpr (std::is_same_v<T, PlaneValue>)
-          return json::array({vec(x.point), vec(x.normal)});
-        else if constexpr (std::is_same_v<T, CircleValue>)
-          return json::array({vec(x.center), vec(x.normal), vec(x.x_axis), x.radius});
-        else if constexpr (std::is_same_v<T, EllipseValue>)
-          return json::array({vec(x.center), vec(x.normal), vec(x.major_direction),
-                              x.major_radius, x.minor_radius});
-        else if constexpr (std::is_same_v<T, SphereValue>)
-          return json::array({vec(x.center), x.radius});
-        else if constexpr (std::is_same_v<T, FrameValue>)
-          return json::array({vec(x.origin), vec(x.tangent), vec(x.normal), vec(x.binormal),
-                              x.curvature, x.torsion});
-        else if constexpr (std::is_same_v<T, CurvaturesValue>)
-          return json::array({vec(x.point), x.k1, x.k2, vec(x.dir1), vec(x.dir2), vec(x.normal),
-                              x.gaussian, x.mean, x.classification});
-        else if constexpr (std::is_same_v<T, ScalarValue>) return json::array({x.value});
-        else return std::nullopt;  // curves, surfaces, solids: by provenance
+        } else {
+          return std::nullopt;  // curves, surfaces, solids: by provenance
+        }
       },
       value);
 }
 
+/// A value of type V from its entries, in the table's order; the line's
+/// segment is there when two more entries are.
+template <class V>
+Value decode_fields(Kind kind, const json& a) {
+  std::size_t fixed = 0;
+  bool optional = false;
+  const V probe{};
+  for_each_field(probe, [&](const auto&, const auto& m) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(m)>, Segment>) optional = true;
+    else ++fixed;
+  });
+  const bool with_optional = optional && a.size() == fixed + 2;
+  if (a.size() != fixed && !with_optional)
+    fail("a " + std::string(kind_name(kind)) + " value needs " + std::to_string(fixed) +
+         (optional ? " or " + std::to_string(fixed + 2) : "") + " entries");
+  V x{};
+  std::size_t i = 0;
+  for_each_field(x, [&](const auto&, auto& m) {
+    using M = std::decay_t<decltype(m)>;
+    if constexpr (std::is_same_v<M, Vec3>) {
+      m = vec3(a[i++]);
+    } else if constexpr (std::is_same_v<M, double>) {
+      m = number(a[i++]);
+    } else if constexpr (std::is_same_v<M, std::string>) {
+      m = text(a[i++]);
+    } else if constexpr (std::is_same_v<M, Segment>) {
+      if (with_optional) {
+        m = std::make_pair(vec3(a[i]), vec3(a[i + 1]));
+        i += 2;
+      }
+    }
+  });
+  return x;
+}
+
 Value decode_plain(Kind kind, const json& a) {
   array_of(a);
-  auto n = [&](std::size_t count) {
-    if (a.size() != count) fail("a " + std::string(kind_name(kind)) + " value needs " +
-                                std::to_string(count) + " entries");
-  };
   switch (kind) {
-    case Kind::Point: n(1); return PointValue{vec3(a[0])};
-    case Kind::Line: {
-      if (a.size() != 2 && a.size() != 4) fail("a line value needs 2 or 4 entries");
-      LineValue l{vec3(a[0]), vec3(a[1]), std::nullopt};
-      if (a.size() == 4) l.segment = std::make_pair(vec3(a[2]), vec3(a[3]));
-      return l;
-    }
-    case Kind::Plane: n(2); return PlaneValue{vec3(a[0]), vec3(a[1])};
-    case Kind::Circle: n(4); return CircleValue{vec3(a[0]), vec3(a[1]), vec3(a[2]), number(a[3])};
-    case Kind::Ellipse:
-      n(5);
-      return EllipseValue{vec3(a[0]), vec3(a[1]), vec3(a[2]), number(a[3]), number(a[4])};
-    case Kind::Sphere: n(2); return SphereValue{vec3(a[0]), number(a[1])};
-    case Kind::Frame:
-      n(6);
-      return FrameValue{vec3(a[0]), vec3(a[1]), vec3(a[2]), vec3(a[3]), number(a[4]), number(a[5])};
-    case Kind::Curvatures:
-      n(9);
-      return CurvaturesValue{vec3(a[0]), number(a[1]), number(a[2]), vec3(a[3]), vec3(a[4]),
-                             vec3(a[5]), number(a[6]),  number(a[7]), text(a[8])};
-    case Kind::Scalar: n(1); return ScalarValue{number(a[0])};
+    case Kind::Point: return decode_fields<PointValue>(kind, a);
+    case Kind::Line: return decode_fields<LineValue>(kind, a);
+    case Kind::Plane: return decode_fields<PlaneValue>(kind, a);
+    case Kind::Circle: return decode_fields<CircleValue>(kind, a);
+    case Kind::Ellipse: return decode_fields<EllipseValue>(kind, a);
+    case Kind::Sphere: return decode_fields<SphereValue>(kind, a);
+    case Kind::Frame: return decode_fields<FrameValue>(kind, a);
+    case Kind::Curvatures: return decode_fields<CurvaturesValue>(kind, a);
+    case Kind::Scalar: return decode_fields<ScalarValue>(kind, a);
     default: fail("a " + std::string(kind_name(kind)) + " is not stored by value");
   }
 }

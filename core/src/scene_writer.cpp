@@ -1,6 +1,7 @@
 #include "c3d/core/scene_writer.h"
 
 #include "c3d/core/errors.h"
+#include "c3d/core/value_fields.h"
 
 namespace c3d {
 
@@ -19,63 +20,43 @@ BBox point_box(const Vec3& p) {
   return b;
 }
 
+/// The printed fields of a plain value, from the one table (value_fields.h).
+template <class V>
+void plain_fields_to_json(const V& x, nlohmann::ordered_json& o) {
+  for_each_field(x, [&](const auto& field, const auto& m) {
+    using M = std::decay_t<decltype(m)>;
+    if (!field.printed) return;
+    if constexpr (std::is_same_v<M, Vec3>) {
+      o[field.name] = vec(m);
+    } else if constexpr (std::is_same_v<M, Segment>) {
+      if (m) {
+        o["from"] = vec(m->first);
+        o["to"] = vec(m->second);
+      }
+    } else {
+      o[field.name] = m;
+    }
+  });
+}
+
 }  // namespace
 
 void value_to_json(const Value& value, nlohmann::ordered_json& o) {
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
+        if constexpr (is_plain_value_v<T>) plain_fields_to_json(x, o);
         if constexpr (std::is_same_v<T, PointValue>) {
-          o["point"] = vec(x.point);
           o["bbox"] = bbox_json(point_box(x.point));
-        } else if constexpr (std::is_same_v<T, LineValue>) {
-          o["point"] = vec(x.point);
-          o["direction"] = vec(x.direction);
-          if (x.segment) {
-            o["from"] = vec(x.segment->first);
-            o["to"] = vec(x.segment->second);
-          }
+        } else if constexpr (std::is_same_v<T, LineValue> || std::is_same_v<T, CircleValue> ||
+                             std::is_same_v<T, EllipseValue>) {
           o["bbox"] = bbox_json(as_curve(value)->cached_bbox());
         } else if constexpr (std::is_same_v<T, PlaneValue>) {
-          o["point"] = vec(x.point);
-          o["normal"] = vec(x.normal);
           o["bbox"] = bbox_json(point_box(x.point));
-        } else if constexpr (std::is_same_v<T, CircleValue>) {
-          o["center"] = vec(x.center);
-          o["normal"] = vec(x.normal);
-          o["radius"] = x.radius;
-          o["bbox"] = bbox_json(as_curve(value)->cached_bbox());
-        } else if constexpr (std::is_same_v<T, EllipseValue>) {
-          o["center"] = vec(x.center);
-          o["normal"] = vec(x.normal);
-          o["major_direction"] = vec(x.major_direction);
-          o["major_radius"] = x.major_radius;
-          o["minor_radius"] = x.minor_radius;
-          o["bbox"] = bbox_json(as_curve(value)->cached_bbox());
         } else if constexpr (std::is_same_v<T, SphereValue>) {
-          o["center"] = vec(x.center);
-          o["radius"] = x.radius;
           o["bbox"] = bbox_json(as_surface(value)->bbox());
         } else if constexpr (std::is_same_v<T, FrameValue>) {
-          o["origin"] = vec(x.origin);
-          o["tangent"] = vec(x.tangent);
-          o["normal"] = vec(x.normal);
-          o["binormal"] = vec(x.binormal);
-          o["curvature"] = x.curvature;
-          o["torsion"] = x.torsion;
           o["bbox"] = bbox_json(point_box(x.origin));
-        } else if constexpr (std::is_same_v<T, CurvaturesValue>) {
-          o["point"] = vec(x.point);
-          o["k1"] = x.k1;
-          o["k2"] = x.k2;
-          o["dir1"] = vec(x.dir1);
-          o["dir2"] = vec(x.dir2);
-          o["normal"] = vec(x.normal);
-          o["gaussian"] = x.gaussian;
-          o["mean"] = x.mean;
-          o["class"] = x.classification;
-        } else if constexpr (std::is_same_v<T, ScalarValue>) {
-          o["value"] = x.value;
         } else if constexpr (std::is_same_v<T, CurveValue>) {
           const auto& c = *x.curve;
           try {

@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include "c3d/core/value_fields.h"
 #include "canonical.h"
 
 namespace c3d {
@@ -52,42 +53,25 @@ void append_value(std::string& out, const Value& value) {
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, PointValue>) canonical::append(out, x.point);
-        else if constexpr (std::is_same_v<T, LineValue>) {
-          canonical::append(out, x.point);
-          canonical::append(out, x.direction);
-          if (x.segment) {
-            canonical::append(out, x.segment->first);
-            canonical::append(out, x.segment->second);
-          }
-        } else if constexpr (std::is_same_v<T, PlaneValue>) {
-          canonical::append(out, x.point);
-          canonical::append(out, x.normal);
-        } else if constexpr (std::is_same_v<T, CircleValue>) {
-          canonical::append(out, x.center);
-          canonical::append(out, x.normal);
-          canonical::append(out, x.x_axis);
-          canonical::append(out, x.radius);
-        } else if constexpr (std::is_same_v<T, EllipseValue>) {
-          canonical::append(out, x.center);
-          canonical::append(out, x.normal);
-          canonical::append(out, x.major_direction);
-          canonical::append(out, x.major_radius);
-          canonical::append(out, x.minor_radius);
-        } else if constexpr (std::is_same_v<T, SphereValue>) {
-          canonical::append(out, x.center);
-          canonical::append(out, x.radius);
-        } else if constexpr (std::is_same_v<T, FrameValue>) {
-          for (const Vec3* v : {&x.origin, &x.tangent, &x.normal, &x.binormal})
-            canonical::append(out, *v);
-          canonical::append(out, x.curvature);
-          canonical::append(out, x.torsion);
-        } else if constexpr (std::is_same_v<T, CurvaturesValue>) {
-          for (const Vec3* v : {&x.point, &x.dir1, &x.dir2, &x.normal}) canonical::append(out, *v);
-          for (double d : {x.k1, x.k2, x.gaussian, x.mean}) canonical::append(out, d);
-          canonical::append(out, x.classification);
-        } else if constexpr (std::is_same_v<T, ScalarValue>) canonical::append(out, x.value);
-        else if constexpr (std::is_same_v<T, CurveValue>) x.curve->append_canonical(out);
+        if constexpr (is_plain_value_v<T>) {
+          // A value's vectors, then its numbers, then its texts: the order
+          // the hashes of recorded journals are made in.
+          for_each_field(x, [&](const auto&, const auto& m) {
+            using M = std::decay_t<decltype(m)>;
+            if constexpr (std::is_same_v<M, Vec3>) canonical::append(out, m);
+            if constexpr (std::is_same_v<M, Segment>)
+              if (m) {
+                canonical::append(out, m->first);
+                canonical::append(out, m->second);
+              }
+          });
+          for_each_field(x, [&](const auto&, const auto& m) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, double>) canonical::append(out, m);
+          });
+          for_each_field(x, [&](const auto&, const auto& m) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::string>) canonical::append(out, m);
+          });
+        } else if constexpr (std::is_same_v<T, CurveValue>) x.curve->append_canonical(out);
         else if constexpr (std::is_same_v<T, SurfaceValue>) x.surface->append_canonical(out);
         else if constexpr (std::is_same_v<T, SolidValue>) x.solid->append_canonical(out);
       },

@@ -1,5 +1,9 @@
 #include "c3d/core/value.h"
 
+#include <cmath>
+
+#include "c3d/core/value_fields.h"
+
 #include "geometry/analytic_curves.h"
 #include "geometry/analytic_surfaces.h"
 
@@ -44,27 +48,19 @@ bool is_finite(const Value& v) {
   return std::visit(
       [](const auto& x) -> bool {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, PointValue>) return x.point.allFinite();
-        else if constexpr (std::is_same_v<T, LineValue>)
-          return x.point.allFinite() && x.direction.allFinite();
-        else if constexpr (std::is_same_v<T, PlaneValue>)
-          return x.point.allFinite() && x.normal.allFinite();
-        else if constexpr (std::is_same_v<T, CircleValue>)
-          return x.center.allFinite() && x.normal.allFinite() && x.x_axis.allFinite() &&
-                 std::isfinite(x.radius);
-        else if constexpr (std::is_same_v<T, EllipseValue>)
-          return x.center.allFinite() && x.normal.allFinite() && x.major_direction.allFinite() &&
-                 std::isfinite(x.major_radius) && std::isfinite(x.minor_radius);
-        else if constexpr (std::is_same_v<T, SphereValue>)
-          return x.center.allFinite() && std::isfinite(x.radius);
-        else if constexpr (std::is_same_v<T, FrameValue>)
-          return x.origin.allFinite() && x.tangent.allFinite() && x.normal.allFinite() &&
-                 x.binormal.allFinite() && std::isfinite(x.curvature) && std::isfinite(x.torsion);
-        else if constexpr (std::is_same_v<T, CurvaturesValue>)
-          return x.point.allFinite() && std::isfinite(x.k1) && std::isfinite(x.k2) &&
-                 x.dir1.allFinite() && x.dir2.allFinite() && x.normal.allFinite();
-        else if constexpr (std::is_same_v<T, ScalarValue>) return std::isfinite(x.value);
-        else return true;  // curves, surfaces, solids check themselves when built
+        if constexpr (is_plain_value_v<T>) {
+          bool finite = true;
+          for_each_field(x, [&](const auto&, const auto& m) {
+            using M = std::decay_t<decltype(m)>;
+            if constexpr (std::is_same_v<M, Vec3>) finite &= m.allFinite();
+            else if constexpr (std::is_same_v<M, double>) finite &= std::isfinite(m);
+            else if constexpr (std::is_same_v<M, Segment>)
+              finite &= !m || (m->first.allFinite() && m->second.allFinite());
+          });
+          return finite;
+        } else {
+          return true;  // curves, surfaces, solids check themselves when built
+        }
       },
       v);
 }

@@ -44,25 +44,31 @@ std::string point_name(const json& expect) {
   return expect.contains("point") && expect["point"].is_string() ? expect["point"].get<std::string>() : "the point";
 }
 
+/// Same result kind and the same field names in the same order.
+bool same_inputs_and_result(const OperationSpec& a, const OperationSpec& b) {
+  if (a.result != b.result || a.fields.size() != b.fields.size()) return false;
+  for (std::size_t i = 0; i < a.fields.size(); ++i)
+    if (a.fields[i].name != b.fields[i].name) return false;
+  return true;
+}
+
 /// The confusions of a curve-and-point op, evaluated at the task's point.
 std::vector<Confusion> curve_point_confusions(const json& e) {
   const std::string op = e["op"].get<std::string>();
   const std::string at = " at " + point_name(e);
   std::vector<Confusion> out;
-  auto same_kind_ops = [&](std::initializer_list<const char*> ops) {
-    for (const char* other : ops)
-      if (op != other)
-        out.push_back({{with_op(e, other, "__cand")}, "this is the " + title_of(other) + at + ", not the " + title_of(op)});
-  };
+  // The operations a student takes for this one: those with the same inputs
+  // and the same kind of result (the curvature for the torsion, the normal
+  // plane for the osculating one), in the registry's order.
+  const OperationSpec* spec = OperationRegistry::builtin().find(op);
+  if (spec)
+    for (const auto& other : OperationRegistry::builtin().all())
+      if (other.get() != spec && same_inputs_and_result(*other, *spec))
+        out.push_back({{with_op(e, other->name, "__cand")},
+                       "this is the " + other->title + at + ", not the " + spec->title});
   const json c_center = with_op(e, "curvature_center", "__cc");
   const json c_plane = with_op(e, "curvature_plane", "__cp");
-  if (op == "curvature_center" || op == "meusnier_point") same_kind_ops({"curvature_center", "meusnier_point"});
-  if (op == "curvature_plane" || op == "normal_plane" || op == "rectifying_plane")
-    same_kind_ops({"curvature_plane", "normal_plane", "rectifying_plane"});
-  if (op == "curvature" || op == "curvature_radius" || op == "torsion")
-    same_kind_ops({"curvature", "curvature_radius", "torsion"});
   if (op == "tangent" || op == "curvature_axis") {
-    same_kind_ops({"tangent", "curvature_axis"});
     out.push_back({{c_center, {{"op", "line"}, {"through", json::array({e["point"], "__cc"})}, {"id", "__cand"}}},
                    "this is the principal normal" + at + " (the line through it and the curvature centre), not the " + title_of(op)});
     out.push_back({{c_plane, {{"op", "line_normal_to_plane"}, {"plane", "__cp"}, {"point", e["point"]}, {"id", "__cand"}}},

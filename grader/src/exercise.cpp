@@ -7,6 +7,7 @@
 
 #include "c3d/core/operation_registry.h"
 #include "c3d/core/state_hash.h"
+#include "c3d/core/value_fields.h"
 #include "c3d/grader/reference_scene.h"
 #include "c3d/grader/value_match.h"
 
@@ -99,7 +100,7 @@ Task parse_task(const nlohmann::json& j, std::size_t index, const Tolerance& exe
     fail(where, "give either \"expect\" (a reference construction) or \"kind\" and \"fields\"");
   if (!t.fields.empty()) {
     if (!j.contains("kind")) fail(where, "a task with \"fields\" needs \"kind\"");
-    const auto allowed = comparable_fields(t.kind);
+    const auto allowed = printed_field_names(t.kind);  // the fields `c3d eval` prints
     for (const auto& [field, value] : t.fields.items()) {
       if (std::find(allowed.begin(), allowed.end(), field) == allowed.end())
         fail(where + ".fields", "a " + std::string(kind_name(t.kind)) + " has no field '" + field + "'");

@@ -1,10 +1,9 @@
 #include "c3d/grader/gradebook.h"
 
-#include <sqlite3.h>
-
 #include <cmath>
 #include <map>
 
+#include "c3d/core/sqlite/sqlite_db.h"
 #include "gradebook_verification.h"
 
 namespace c3d::grader {
@@ -40,139 +39,110 @@ CREATE TABLE IF NOT EXISTS task_process (attempt_id INTEGER NOT NULL REFERENCES 
   commands INTEGER NOT NULL, PRIMARY KEY (attempt_id, task_index));
 )sql";
 
+[[noreturn]] void raise_gradebook_error(const std::string& message, int code) {
+  throw GradebookError(message, code);
+}
+constexpr sqlite::ErrorPolicy kGradebookErrors{"the gradebook", &raise_gradebook_error};
+
 double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 
+/// A statement of the gradebook: binds a non-finite number (a time that never
+/// came) as NULL and reads the columns the schema declares.
 class Statement {
  public:
-  Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) != SQLITE_OK)
-      throw GradebookError(std::string("gradebook: ") + sqlite3_errmsg(db));
-  }
-  ~Statement() { sqlite3_finalize(s_); }
+  Statement(const sqlite::Db& db, const char* sql) : s_(db, sql) {}
   Statement& bind(int i, const std::string& v) {
-    check(sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+    s_.bind_text(i, v);
     return *this;
   }
   Statement& bind(int i, int64_t v) {
-    check(sqlite3_bind_int64(s_, i, v));
+    s_.bind(i, v);
     return *this;
   }
   Statement& bind(int i, double v) {
-    check(std::isfinite(v) ? sqlite3_bind_double(s_, i, v) : sqlite3_bind_null(s_, i));
+    if (std::isfinite(v))
+      s_.bind(i, v);
+    else
+      s_.bind_null(i);
     return *this;
   }
-  bool step() {
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw GradebookError(std::string("gradebook: ") + sqlite3_errmsg(db_));
-  }
-  void run() {
-    step();
-    reset();
-  }
-  void reset() {
-    sqlite3_reset(s_);
-    sqlite3_clear_bindings(s_);
-  }
-  int64_t integer(int c) const { return sqlite3_column_int64(s_, c); }
-  double real(int c) const { return sqlite3_column_double(s_, c); }
-  std::string text(int c) const {
-    const auto* p = sqlite3_column_text(s_, c);
-    return p ? reinterpret_cast<const char*>(p) : "";
-  }
+  bool step() { return s_.step(); }
+  void run() { s_.run(); }
+  void reset() { s_.reset(); }
+  int64_t integer(int c, const char* what) const { return s_.int64(c, what); }
+  double real(int c, const char* what) const { return s_.real(c, what); }
+  std::string text(int c, const char* what) const { return std::string(s_.text(c, what)); }
 
  private:
-  void check(int rc) {
-    if (rc != SQLITE_OK) throw GradebookError(std::string("gradebook: ") + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  sqlite3_stmt* s_ = nullptr;
+  sqlite::Stmt s_;
 };
 
-void exec(sqlite3* db, const char* sql) {
-  char* err = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    std::string m = err ? err : "error";
-    sqlite3_free(err);
-    throw GradebookError("gradebook: " + m);
-  }
-}
-
-int64_t id_of(sqlite3* db, const char* select, const char* insert, const std::vector<std::string>& keys,
+int64_t id_of(sqlite::Db& db, const char* select, const char* insert, const std::vector<std::string>& keys,
               const std::vector<std::string>& extra) {
   {
     Statement s(db, select);
     for (std::size_t i = 0; i < keys.size(); ++i) s.bind(static_cast<int>(i + 1), keys[i]);
-    if (s.step()) return s.integer(0);
+    if (s.step()) return s.integer(0, "an id");
   }
   Statement s(db, insert);
   int i = 1;
   for (const auto& k : keys) s.bind(i++, k);
   for (const auto& e : extra) s.bind(i++, e);
   s.run();
-  return sqlite3_last_insert_rowid(db);
+  return db.last_insert_rowid();
 }
 
 }  // namespace
 
 Gradebook::Gradebook(const std::string& path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    std::string m = db_ ? sqlite3_errmsg(db_) : "cannot open";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw GradebookError(path + ": " + m);
-  }
   try {
-    Statement app(db_, "PRAGMA application_id");
-    app.step();
-    const int64_t id = app.integer(0);
-    Statement tables(db_, "SELECT count(*) FROM sqlite_master");
-    tables.step();
-    const bool empty = tables.integer(0) == 0;
+    db_ = std::make_unique<sqlite::Db>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, kGradebookErrors);
+    const int64_t id = db_->query_int("PRAGMA application_id");
+    const bool empty = db_->query_int("SELECT count(*) FROM sqlite_master") == 0;
     if (!empty && id != kApplicationId) throw GradebookError(path + ": not a c3d gradebook");
-    exec(db_, "PRAGMA foreign_keys = ON");
-    exec(db_, kSchema);
-    create_verification_table(db_);
+    db_->exec("PRAGMA foreign_keys = ON");
+    db_->exec(kSchema);
+    create_verification_table(*db_);
     if (empty) {
-      exec(db_, ("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str());
-      exec(db_, ("INSERT INTO schema_version VALUES (" + std::to_string(kGradebookVersion) + ")").c_str());
+      db_->exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+      db_->exec("INSERT INTO schema_version VALUES (" + std::to_string(kGradebookVersion) + ")");
     }
-    Statement v(db_, "SELECT version FROM schema_version");
-    if (!v.step() || v.integer(0) > kGradebookVersion)
+    Statement v(*db_, "SELECT version FROM schema_version");
+    if (!v.step() || v.integer(0, "the schema version") > kGradebookVersion)
       throw GradebookError(path + ": this gradebook has a newer schema than this c3d-grade reads; use a newer c3d");
-  } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw;
+  } catch (const GradebookError& e) {
+    db_.reset();
+    // SQLite's failures name neither the file nor what it was for.
+    if (std::string_view(e.what()).starts_with(path)) throw;
+    throw GradebookError(path + ": cannot use it as a gradebook: " + e.what(), e.code());
   }
 }
 
-Gradebook::~Gradebook() { sqlite3_close(db_); }
+Gradebook::~Gradebook() = default;
 
 int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& results) {
-  exec(db_, "BEGIN IMMEDIATE");
-  try {
-    const int64_t exercise_id = id_of(db_, "SELECT id FROM exercises WHERE name = ?1 AND digest = ?2",
+  sqlite::Transaction tx(*db_, "BEGIN IMMEDIATE");
+  {
+    const int64_t exercise_id = id_of(*db_, "SELECT id FROM exercises WHERE name = ?1 AND digest = ?2",
                                       "INSERT INTO exercises (name, digest, title, max_score) VALUES (?1, ?2, ?3, ?4)",
                                       {ex.id, ex.source_digest}, {ex.title, std::to_string(ex.max_score())});
-    Statement g(db_, "INSERT INTO gradings (exercise_id, sessions, trials, seed) VALUES (?1, ?2, ?3, ?4)");
+    Statement g(*db_, "INSERT INTO gradings (exercise_id, sessions, trials, seed) VALUES (?1, ?2, ?3, ?4)");
     g.bind(1, exercise_id).bind(2, static_cast<int64_t>(results.size())).bind(3, static_cast<int64_t>(ex.trials))
         .bind(4, static_cast<int64_t>(ex.seed)).run();
-    const int64_t grading = sqlite3_last_insert_rowid(db_);
-    Statement a(db_, "INSERT INTO attempts (grading_id, student_id, exercise_id, session, session_digest, graded, "
+    const int64_t grading = db_->last_insert_rowid();
+    Statement a(*db_, "INSERT INTO attempts (grading_id, student_id, exercise_id, session, session_digest, graded, "
                      "error, score, max_score, commands, work) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
-    Statement t(db_, "INSERT INTO task_results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
-    Statement pu(db_, "INSERT INTO process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
-    Statement pt(db_, "INSERT INTO task_process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    Statement t(*db_, "INSERT INTO task_results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
+    Statement pu(*db_, "INSERT INTO process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+    Statement pt(*db_, "INSERT INTO task_process VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     for (const auto& r : results) {
-      const int64_t student = id_of(db_, "SELECT id FROM students WHERE name = ?1",
+      const int64_t student = id_of(*db_, "SELECT id FROM students WHERE name = ?1",
                                     "INSERT INTO students (name) VALUES (?1)", {r.student}, {});
       a.bind(1, grading).bind(2, student).bind(3, exercise_id).bind(4, r.path).bind(5, r.session_digest)
           .bind(6, static_cast<int64_t>(r.graded)).bind(7, r.error).bind(8, r.score).bind(9, r.max_score)
           .bind(10, static_cast<int64_t>(r.commands)).bind(11, static_cast<int64_t>(r.work)).run();
-      const int64_t attempt = sqlite3_last_insert_rowid(db_);
-      record_verification(db_, attempt, r.verification);
+      const int64_t attempt = db_->last_insert_rowid();
+      record_verification(*db_, attempt, r.verification);
       for (std::size_t i = 0; i < r.tasks.size(); ++i) {
         const auto& x = r.tasks[i];
         t.bind(1, attempt).bind(2, static_cast<int64_t>(i)).bind(3, x.name).bind(4, std::string(status_name(x.status)))
@@ -197,23 +167,18 @@ int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& 
             .bind(5, or_nan(x.time_to_correct)).bind(6, x.time_on_task).bind(7, static_cast<int64_t>(x.commands)).run();
       }
     }
-    exec(db_, "COMMIT");
+    tx.commit();
     return grading;
-  } catch (...) {
-    exec(db_, "ROLLBACK");
-    throw;
   }
 }
 
 int64_t Gradebook::gradings() const {
-  Statement s(db_, "SELECT count(*) FROM gradings");
-  s.step();
-  return s.integer(0);
+  return db_->query_int("SELECT count(*) FROM gradings");
 }
 
 std::vector<GradebookEntry> Gradebook::overview() const {
   std::vector<GradebookEntry> out;
-  Statement s(db_, R"sql(
+  Statement s(*db_, R"sql(
     SELECT st.name, e.name, e.title, a.grading_id, a.graded, a.error, a.session, a.score, a.max_score, a.id,
       (SELECT count(*) FROM attempts b JOIN exercises eb ON eb.id = b.exercise_id
          WHERE b.student_id = a.student_id AND eb.name = e.name)
@@ -221,40 +186,41 @@ std::vector<GradebookEntry> Gradebook::overview() const {
     WHERE a.id = (SELECT max(b.id) FROM attempts b JOIN exercises eb ON eb.id = b.exercise_id
                   WHERE b.student_id = a.student_id AND eb.name = e.name)
     ORDER BY e.name, st.name)sql");
-  Statement t(db_, "SELECT name, status, note FROM task_results WHERE attempt_id = ?1 ORDER BY task_index");
-  Statement pu(db_, "SELECT count(*), total(time_on_task), total(idle_time), total(commands), total(undos), "
+  Statement t(*db_, "SELECT name, status, note FROM task_results WHERE attempt_id = ?1 ORDER BY task_index");
+  Statement pu(*db_, "SELECT count(*), total(time_on_task), total(idle_time), total(commands), total(undos), "
                     "total(redos), total(drags), total(pip_errors) FROM process WHERE attempt_id = ?1");
   while (s.step()) {
     GradebookEntry g;
-    g.student = s.text(0);
-    g.exercise = s.text(1);
-    g.title = s.text(2);
-    g.grading = s.integer(3);
-    g.graded = s.integer(4) != 0;
-    g.error = s.text(5);
-    g.session = s.text(6);
-    g.score = s.real(7);
-    g.max_score = s.real(8);
-    g.attempts = static_cast<int>(s.integer(10));
-    const StoredVerification v = verification_of(db_, s.integer(9));
+    g.student = s.text(0, "a student's name");
+    g.exercise = s.text(1, "an exercise's name");
+    g.title = s.text(2, "an exercise's title");
+    g.grading = s.integer(3, "an attempt's grading");
+    g.graded = s.integer(4, "an attempt's graded flag") != 0;
+    g.error = s.text(5, "an attempt's error");
+    g.session = s.text(6, "an attempt's session");
+    g.score = s.real(7, "an attempt's score");
+    g.max_score = s.real(8, "an attempt's maximum score");
+    g.attempts = static_cast<int>(s.integer(10, "the number of attempts"));
+    const int64_t attempt = s.integer(9, "an attempt's id");
+    const StoredVerification v = verification_of(*db_, attempt);
     g.verification = v.status;
     g.verification_message = v.message;
-    t.bind(1, s.integer(9));
+    t.bind(1, attempt);
     while (t.step()) {
-      g.tasks.emplace_back(t.text(0), t.text(1));
-      g.notes.push_back(t.text(2));
+      g.tasks.emplace_back(t.text(0, "a task's name"), t.text(1, "a task's status"));
+      g.notes.push_back(t.text(2, "a task's note"));
     }
     t.reset();
-    pu.bind(1, s.integer(9));
-    if (pu.step() && pu.integer(0) > 0) {
+    pu.bind(1, attempt);
+    if (pu.step() && pu.integer(0, "the number of process rows") > 0) {
       GradebookProcess p;
-      p.time_on_task = pu.real(1);
-      p.idle_time = pu.real(2);
-      p.commands = pu.integer(3);
-      p.undos = pu.integer(4);
-      p.redos = pu.integer(5);
-      p.drags = pu.integer(6);
-      p.pip_errors = pu.integer(7);
+      p.time_on_task = pu.real(1, "the time on task");
+      p.idle_time = pu.real(2, "the idle time");
+      p.commands = static_cast<int64_t>(pu.real(3, "the commands"));
+      p.undos = static_cast<int64_t>(pu.real(4, "the undos"));
+      p.redos = static_cast<int64_t>(pu.real(5, "the redos"));
+      p.drags = static_cast<int64_t>(pu.real(6, "the drags"));
+      p.pip_errors = static_cast<int64_t>(pu.real(7, "the PIP errors"));
       g.process = p;
     }
     pu.reset();

@@ -5,21 +5,20 @@
 #include <cstdint>
 #include <string>
 
+#include "c3d/core/sqlite/sqlite_db.h"
 #include "c3d/grader/session_verification.h"
-
-struct sqlite3;
 
 namespace c3d::grader {
 
-/// Creates the table if it is not there. Throws GradebookError.
-void create_verification_table(sqlite3* db);
-/// Stores the verification of an attempt. Throws GradebookError.
-void record_verification(sqlite3* db, int64_t attempt, const SessionVerification& v);
+/// Creates the table if it is not there. Throws the connection's error.
+void create_verification_table(sqlite::Db& db);
+/// Stores the verification of an attempt. Throws the connection's error.
+void record_verification(const sqlite::Db& db, int64_t attempt, const SessionVerification& v);
 
 struct StoredVerification {
   std::string status;   // verification_name(), or "" when the attempt has no row
   std::string message;
 };
-StoredVerification verification_of(sqlite3* db, int64_t attempt);
+StoredVerification verification_of(const sqlite::Db& db, int64_t attempt);
 
 }  // namespace c3d::grader

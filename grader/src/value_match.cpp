@@ -6,6 +6,7 @@
 
 #include "c3d/core/errors.h"
 #include "c3d/core/scene_writer.h"
+#include "c3d/core/value_fields.h"
 
 namespace c3d::grader {
 
@@ -188,24 +189,6 @@ MatchResult match_values(const Value& student, const Value& reference, const Tol
   return e.finish();
 }
 
-std::vector<std::string> comparable_fields(Kind kind) {
-  switch (kind) {
-    case Kind::Point: return {"point"};
-    case Kind::Line: return {"point", "direction"};
-    case Kind::Plane: return {"point", "normal"};
-    case Kind::Circle: return {"center", "normal", "radius"};
-    case Kind::Ellipse: return {"center", "normal", "major_direction", "major_radius", "minor_radius"};
-    case Kind::Sphere: return {"center", "radius"};
-    case Kind::Frame: return {"origin", "tangent", "normal", "binormal", "curvature", "torsion"};
-    case Kind::Curvatures: return {"point", "k1", "k2", "dir1", "dir2", "normal", "gaussian", "mean", "class"};
-    case Kind::Scalar: return {"value"};
-    case Kind::Curve: return {"length", "start", "end", "closed"};
-    case Kind::Surface: return {"area"};
-    case Kind::Solid: return {"volume", "area"};
-  }
-  return {};
-}
-
 MatchResult match_fields(const Value& student, Kind kind, const nlohmann::json& fields,
                          const Tolerance& tol) {
   if (kind_of(student) != kind) {
@@ -222,8 +205,6 @@ MatchResult match_fields(const Value& student, Kind kind, const nlohmann::json& 
     m.mismatch = err.what();
     return m;
   }
-  static const std::vector<std::string> kDirections{"direction", "normal", "major_direction",
-                                                    "tangent", "binormal", "dir1", "dir2"};
   FieldErrors e(tol);
   auto to_vec = [](const auto& j) { return Vec3(j[0].template get<double>(), j[1].template get<double>(), j[2].template get<double>()); };
   auto is_vec = [](const auto& j) {
@@ -239,7 +220,7 @@ MatchResult match_fields(const Value& student, Kind kind, const nlohmann::json& 
     } else if (is_vec(want)) {
       if (!is_vec(got)) throw ExerciseError("fields." + field + ": not a vector field");
       const Vec3 a = to_vec(got), b = to_vec(want);
-      const bool dir = std::find(kDirections.begin(), kDirections.end(), field) != kDirections.end();
+      const bool dir = is_direction_field(kind, field);
       if (kind == Kind::Line && field == "point")
         e.add(field, distance_to_line(b, std::get<LineValue>(student)), b.norm());
       else if (kind == Kind::Plane && field == "point") {

@@ -10,27 +10,17 @@ set(C3D_FUZZ_CORPUS_fuzz_session_jsonl session_jsonl)
 set(C3D_FUZZ_CORPUS_fuzz_sqlite_open sqlite_open)
 
 if(C3D_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  find_package(nlohmann_json 3 REQUIRED)
-  find_package(OpenSSL REQUIRED)
-  # The journal's own sources, instrumented (the rest of core is not needed).
-  set(J ${CMAKE_SOURCE_DIR}/core/src/journal)
-  add_library(c3d_journal_fuzz STATIC
-    ${J}/base64.cpp ${J}/journal_json.cpp ${J}/journal_verify.cpp ${J}/record_digest.cpp
-    ${J}/record_validation.cpp ${J}/session_jsonl.cpp ${J}/sqlite_db.cpp
-    ${J}/sqlite_journal_reader.cpp ${J}/sqlite_journal_writer.cpp ${J}/sqlite_sample_codec.cpp
-    ${J}/sqlite_schema.cpp)
-  target_include_directories(c3d_journal_fuzz PUBLIC ${CMAKE_SOURCE_DIR}/core/include
-                                              PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
-  target_compile_options(c3d_journal_fuzz PUBLIC -fsanitize=address,undefined
-                                          PRIVATE -fsanitize=fuzzer-no-link)
-  target_link_libraries(c3d_journal_fuzz PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                                OpenSSL::Crypto SQLite::SQLite3)
+  # The journal and its SQLite wrapper are instrumented (the rest of core is
+  # not needed); whatever links them gets the sanitizers' runtimes.
+  foreach(lib c3d_journal c3d_sqlite)
+    target_compile_options(${lib} PRIVATE -fsanitize=address,undefined -fsanitize=fuzzer-no-link)
+    target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
+  endforeach()
   foreach(t ${C3D_FUZZ_TARGETS})
     add_executable(${t} ${t}.cpp)
-    target_compile_options(${t} PRIVATE -fsanitize=fuzzer)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${t} PRIVATE c3d_journal_fuzz)
+    target_link_libraries(${t} PRIVATE c3d::journal)
     # New inputs go to a corpus in the build tree; the seeds stay untouched.
     set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus_${t})
     file(MAKE_DIRECTORY ${work})
@@ -44,7 +34,7 @@ else()
   endif()
   foreach(t ${C3D_FUZZ_TARGETS})
     c3d_add_executable(${t} ${t}.cpp corpus_driver.cpp)
-    target_link_libraries(${t} PRIVATE c3d::core)
+    target_link_libraries(${t} PRIVATE c3d::journal)
     add_test(NAME ${t} COMMAND ${t} --mutations 50000 --seed 1
                                ${C3D_FUZZ_CORPUS}/${C3D_FUZZ_CORPUS_${t}})
     set_tests_properties(${t} PROPERTIES LABELS long TIMEOUT 600)

@@ -4,6 +4,9 @@
 
 #include <sqlite3.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "c3d/grader/batch.h"
 #include "c3d/grader/gradebook.h"
 #include "grader_test_support.h"
@@ -73,6 +76,52 @@ TEST(Gradebook, RefusesAFileThatIsNotAGradebook) {
     sqlite3_close(h);
   }
   EXPECT_THROW(Gradebook{dir.file("other.sqlite")}, GradebookError);
+}
+
+/// Runs `f`, expecting a GradebookError; returns it.
+template <class F>
+GradebookError gradebook_error_of(F&& f) {
+  try {
+    f();
+  } catch (const GradebookError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no GradebookError";
+  return GradebookError("");
+}
+
+TEST(Gradebook, AFileThatIsNotADatabaseIsRefusedNamingTheFileAndSqlitesCode) {
+  test::TempDir dir;
+  const std::string path = dir.file("noise.sqlite");
+  std::ofstream(path, std::ios::binary) << std::string(4096, 'x');
+  const GradebookError e = gradebook_error_of([&] { Gradebook book(path); });
+  EXPECT_EQ(e.code(), SQLITE_NOTADB);
+  EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot use it as a gradebook: ", 0), 0u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("file is not a database"), std::string::npos) << e.what();
+}
+
+TEST(Gradebook, ACorruptGradebookIsRefusedWithSqliteCorrupt) {
+  test::TempDir dir;
+  const auto prep = prepare_exercise(parse_exercise(test::helix_exercise_json()));
+  const std::string path = dir.file("book.sqlite");
+  {
+    Gradebook book(path);
+    book.record(prep.exercise, grade_batch(prep, {test::make_session(dir, prep.exercise, "ann", {})}));
+  }
+  // The first page (header and schema) stays; every table's pages become noise.
+  const auto size = std::filesystem::file_size(path);
+  ASSERT_GT(size, 4096u);
+  std::string noise(size - 4096, '\0');
+  for (std::size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<char>(i * 37 + 11);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(4096);
+    f.write(noise.data(), static_cast<std::streamsize>(noise.size()));
+  }
+  const GradebookError e = gradebook_error_of([&] { Gradebook book(path); });
+  EXPECT_EQ(e.code() & 0xff, SQLITE_CORRUPT) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot use it as a gradebook: ", 0), 0u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("malformed"), std::string::npos) << e.what();
 }
 
 TEST(Gradebook, ReportCommandWritesTheClassOverview) {

@@ -105,10 +105,10 @@ void check_objects(Db& db, const std::string& path) {
 std::unique_ptr<Db> copy_to_memory(Db& file, const std::string& path) {
   auto mem = std::make_unique<Db>(":memory:", SQLITE_OPEN_READWRITE | SQLITE_OPEN_MEMORY);
   sqlite3_backup* b = sqlite3_backup_init(mem->get(), "main", file.get(), "main");
-  if (!b) throw_error(mem->get(), SQLITE_ERROR, path + ": copying the journal to upgrade it");
+  if (!b) mem->fail(SQLITE_ERROR, path + ": copying the journal to upgrade it");
   const int rc = sqlite3_backup_step(b, -1);
   sqlite3_backup_finish(b);
-  if (rc != SQLITE_DONE) throw_error(mem->get(), rc, path + ": copying the journal to upgrade it");
+  if (rc != SQLITE_DONE) mem->fail(rc, path + ": copying the journal to upgrade it");
   return mem;
 }
 

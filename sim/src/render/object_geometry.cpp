@@ -8,6 +8,7 @@
 #include "c3d/core/curve_differential_geometry.h"
 #include "c3d/core/dupin_indicatrix_curve.h"
 #include "c3d/core/errors.h"
+#include "c3d/core/operation_registry.h"
 #include "c3d/core/surface_differential_geometry.h"
 #include "c3d/core/triangle_mesh.h"
 #include "c3d/sim/render/curve_sampling.h"
@@ -183,6 +184,14 @@ ObjectGeometry sphere_geometry(const Vec3& c, double radius, bool transparent) {
   return g;
 }
 
+/// The circles and spheres of the Diffgeo menu touch a curve or surface at a
+/// point (the curvature circle, the osculating and Meusnier spheres): the
+/// spheres are drawn see-through, the circle with its centre marked.
+bool touches_at_a_point(const std::string& op) {
+  const OperationSpec* spec = OperationRegistry::builtin().find(op);
+  return spec && spec->menu == Menu::Diffgeo;
+}
+
 std::optional<ObjectGeometry> build(const Value& value, const std::string& op, const DisplayOptions& o) {
   const double pr = o.point_radius * o.size_scale;
   if (const auto* p = std::get_if<PointValue>(&value)) {
@@ -234,7 +243,7 @@ std::optional<ObjectGeometry> build(const Value& value, const std::string& op, c
     CurvePtr curve = as_curve(value);
     if (!curve) return std::nullopt;
     ObjectGeometry g = tube_of_curve(*curve, o, curve->first_parameter(), curve->last_parameter(), o.curvature_comb);
-    if (op == "curvature_circle") {  // its centre, small: where the osculating circle is centred
+    if (touches_at_a_point(op)) {  // its centre, small: where the osculating circle is centred
       g.bodies.push_back({share(sphere_mesh(c->center, pr * 0.6, 12, 6)), std::nullopt});
     }
     return g;
@@ -253,7 +262,7 @@ std::optional<ObjectGeometry> build(const Value& value, const std::string& op, c
     return tube_of_curve(*curve, o, t0, t1, o.curvature_comb);
   }
   if (const auto* s = std::get_if<SphereValue>(&value)) {
-    const bool osculating = op == "osculating_sphere" || op == "meusnier_sphere";
+    const bool osculating = touches_at_a_point(op);
     return sphere_geometry(s->center, s->radius, osculating);
   }
   if (const auto* f = std::get_if<FrameValue>(&value)) {

@@ -34,8 +34,8 @@ struct ObjectGeometry {
   std::optional<Vec3> label_anchor;
 };
 
-/// Builds the geometry of a value. `op` is the operation's name
-/// ("osculating_sphere" makes a transparent sphere). Returns nullopt for
+/// Builds the geometry of a value. `op` is the operation's name (a sphere of
+/// the Diffgeo menu, such as the osculating sphere, is transparent). Returns nullopt for
 /// values that are not drawn (scalars) or cannot be meshed (the reason is
 /// dropped: undefined geometry is simply not shown).
 std::optional<ObjectGeometry> build_object_geometry(const Value& value, const std::string& op,

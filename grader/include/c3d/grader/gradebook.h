@@ -15,13 +15,20 @@
 #include "c3d/grader/exercise.h"
 #include "c3d/grader/grade_result.h"
 
-struct sqlite3;
+namespace c3d::sqlite {
+class Db;
+}
 
 namespace c3d::grader {
 
 class GradebookError : public Error {
  public:
-  using Error::Error;
+  explicit GradebookError(const std::string& message, int code = 0) : Error(message), code_(code) {}
+  /// SQLite's extended result code when SQLite reported the failure, else 0.
+  int code() const { return code_; }
+
+ private:
+  int code_;
 };
 
 /// How the attempt went (process metrics), over the session's users.
@@ -48,7 +55,8 @@ struct GradebookEntry {
 
 class Gradebook {
  public:
-  /// Opens or creates the file. Throws GradebookError (not a gradebook, newer version).
+  /// Opens or creates the file. Throws GradebookError (not a gradebook, newer
+  /// version, a file SQLite cannot read: then with SQLite's code).
   explicit Gradebook(const std::string& path);
   ~Gradebook();
   Gradebook(const Gradebook&) = delete;
@@ -62,7 +70,7 @@ class Gradebook {
   int64_t gradings() const;
 
  private:
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<sqlite::Db> db_;
 };
 
 /// `c3d-grade report`: the class overview of a gradebook as HTML in `dir`

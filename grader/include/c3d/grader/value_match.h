@@ -36,7 +36,4 @@ MatchResult match_values(const Value& student, const Value& reference, const Tol
 MatchResult match_fields(const Value& student, Kind kind, const nlohmann::json& fields,
                          const Tolerance& tol);
 
-/// The field names a task's `fields` may give for a kind.
-std::vector<std::string> comparable_fields(Kind kind);
-
 }  // namespace c3d::grader
