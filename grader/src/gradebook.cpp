@@ -42,7 +42,7 @@ CREATE TABLE IF NOT EXISTS task_process (attempt_id INTEGER NOT NULL REFERENCES 
 [[noreturn]] void raise_gradebook_error(const std::string& message, int code) {
   throw GradebookError(message, code);
 }
-constexpr sqlite::ErrorPolicy kGradebookErrors{"the gradebook", &raise_gradebook_error};
+constexpr sql::ErrorPolicy kGradebookErrors{"the gradebook", &raise_gradebook_error};
 
 double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 
@@ -50,7 +50,7 @@ double or_nan(const std::optional<double>& v) { return v ? *v : std::nan(""); }
 /// came) as NULL and reads the columns the schema declares.
 class Statement {
  public:
-  Statement(const sqlite::Db& db, const char* sql) : s_(db, sql) {}
+  Statement(const sql::Db& db, const char* sql) : s_(db, sql) {}
   Statement& bind(int i, const std::string& v) {
     s_.bind_text(i, v);
     return *this;
@@ -74,10 +74,10 @@ class Statement {
   std::string text(int c, const char* what) const { return std::string(s_.text(c, what)); }
 
  private:
-  sqlite::Stmt s_;
+  sql::Stmt s_;
 };
 
-int64_t id_of(sqlite::Db& db, const char* select, const char* insert, const std::vector<std::string>& keys,
+int64_t id_of(sql::Db& db, const char* select, const char* insert, const std::vector<std::string>& keys,
               const std::vector<std::string>& extra) {
   {
     Statement s(db, select);
@@ -96,7 +96,7 @@ int64_t id_of(sqlite::Db& db, const char* select, const char* insert, const std:
 
 Gradebook::Gradebook(const std::string& path) {
   try {
-    db_ = std::make_unique<sqlite::Db>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, kGradebookErrors);
+    db_ = std::make_unique<sql::Db>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, kGradebookErrors);
     const int64_t id = db_->query_int("PRAGMA application_id");
     const bool empty = db_->query_int("SELECT count(*) FROM sqlite_master") == 0;
     if (!empty && id != kApplicationId) throw GradebookError(path + ": not a c3d gradebook");
@@ -121,7 +121,7 @@ Gradebook::Gradebook(const std::string& path) {
 Gradebook::~Gradebook() = default;
 
 int64_t Gradebook::record(const Exercise& ex, const std::vector<SessionResult>& results) {
-  sqlite::Transaction tx(*db_, "BEGIN IMMEDIATE");
+  sql::Transaction tx(*db_, "BEGIN IMMEDIATE");
   {
     const int64_t exercise_id = id_of(*db_, "SELECT id FROM exercises WHERE name = ?1 AND digest = ?2",
                                       "INSERT INTO exercises (name, digest, title, max_score) VALUES (?1, ?2, ?3, ?4)",

@@ -4,7 +4,7 @@ namespace c3d::grader {
 
 namespace {
 
-void bind_text_or_null(sqlite::Stmt& s, int i, const std::string* v) {
+void bind_text_or_null(sql::Stmt& s, int i, const std::string* v) {
   if (v)
     s.bind_text(i, *v);
   else
@@ -13,15 +13,15 @@ void bind_text_or_null(sqlite::Stmt& s, int i, const std::string* v) {
 
 }  // namespace
 
-void create_verification_table(sqlite::Db& db) {
+void create_verification_table(sql::Db& db) {
   db.exec(
       "CREATE TABLE IF NOT EXISTS attempt_verifications (attempt_id INTEGER PRIMARY KEY "
       "REFERENCES attempts(id), status TEXT NOT NULL, record INTEGER, message TEXT NOT NULL, "
       "recorder TEXT, place TEXT, start_time TEXT)");
 }
 
-void record_verification(const sqlite::Db& db, int64_t attempt, const SessionVerification& v) {
-  sqlite::Stmt s(db, "INSERT INTO attempt_verifications VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+void record_verification(const sql::Db& db, int64_t attempt, const SessionVerification& v) {
+  sql::Stmt s(db, "INSERT INTO attempt_verifications VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   s.bind(1, attempt).bind_text(2, verification_name(v.status));
   if (v.record)
     s.bind(3, static_cast<int64_t>(*v.record));
@@ -35,8 +35,8 @@ void record_verification(const sqlite::Db& db, int64_t attempt, const SessionVer
   s.run();
 }
 
-StoredVerification verification_of(const sqlite::Db& db, int64_t attempt) {
-  sqlite::Stmt s(db, "SELECT status, message FROM attempt_verifications WHERE attempt_id = ?1");
+StoredVerification verification_of(const sql::Db& db, int64_t attempt) {
+  sql::Stmt s(db, "SELECT status, message FROM attempt_verifications WHERE attempt_id = ?1");
   s.bind(1, attempt);
   StoredVerification v;
   if (s.step()) {

@@ -11,14 +11,14 @@
 namespace c3d::grader {
 
 /// Creates the table if it is not there. Throws the connection's error.
-void create_verification_table(sqlite::Db& db);
+void create_verification_table(sql::Db& db);
 /// Stores the verification of an attempt. Throws the connection's error.
-void record_verification(const sqlite::Db& db, int64_t attempt, const SessionVerification& v);
+void record_verification(const sql::Db& db, int64_t attempt, const SessionVerification& v);
 
 struct StoredVerification {
   std::string status;   // verification_name(), or "" when the attempt has no row
   std::string message;
 };
-StoredVerification verification_of(const sqlite::Db& db, int64_t attempt);
+StoredVerification verification_of(const sql::Db& db, int64_t attempt);
 
 }  // namespace c3d::grader

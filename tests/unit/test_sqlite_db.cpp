@@ -11,9 +11,9 @@
 namespace c3d::test {
 namespace {
 
-using sqlite::Db;
-using sqlite::SqliteError;
-using sqlite::Stmt;
+using sql::Db;
+using sql::SqliteError;
+using sql::Stmt;
 
 /// Runs `f`, expecting it to throw SqliteError; returns the error's code and
 /// message.
@@ -33,9 +33,13 @@ std::string make_database(const TempDir& dir) {
   const std::string path = (dir.path() / "t.sqlite").string();
   Db db(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   db.exec("PRAGMA page_size = 1024; CREATE TABLE t (x BLOB)");
-  Stmt ins(db, "INSERT INTO t VALUES (?1)");
-  const std::string row(300, 'r');
-  for (int i = 0; i < 200; ++i) ins.bind_blob(1, row.data(), row.size()).run();
+  {
+    sql::Transaction tx(db);
+    Stmt ins(db, "INSERT INTO t VALUES (?1)");
+    const std::string row(300, 'r');
+    for (int i = 0; i < 200; ++i) ins.bind_blob(1, row.data(), row.size()).run();
+    tx.commit();
+  }
   db.close();
   return path;
 }
@@ -135,13 +139,13 @@ TEST(SqliteDb, ATransactionNotCommittedIsRolledBack) {
   const std::string path = make_database(dir);
   Db db(path, SQLITE_OPEN_READWRITE);
   {
-    sqlite::Transaction tx(db);
+    sql::Transaction tx(db);
     db.exec("DELETE FROM t");
     EXPECT_EQ(db.query_int("SELECT count(*) FROM t"), 0);
   }
   EXPECT_EQ(db.query_int("SELECT count(*) FROM t"), 200);
   {
-    sqlite::Transaction tx(db);
+    sql::Transaction tx(db);
     db.exec("DELETE FROM t WHERE rowid > 150");
     tx.commit();
   }

@@ -8,18 +8,18 @@
 
 namespace c3d::journal::sqlite {
 
-using c3d::sqlite::Stmt;
-using c3d::sqlite::Transaction;
+using c3d::sql::Stmt;
+using c3d::sql::Transaction;
 
 [[noreturn]] inline void raise_journal_error(const std::string& message, int code) {
   throw JournalError(message, code);
 }
 
-inline constexpr c3d::sqlite::ErrorPolicy kJournalErrors{"the journal", &raise_journal_error};
+inline constexpr c3d::sql::ErrorPolicy kJournalErrors{"the journal", &raise_journal_error};
 
-class Db : public c3d::sqlite::Db {
+class Db : public c3d::sql::Db {
  public:
-  Db(const std::string& path, int flags) : c3d::sqlite::Db(path, flags, kJournalErrors) {}
+  Db(const std::string& path, int flags) : c3d::sql::Db(path, flags, kJournalErrors) {}
 };
 
 }  // namespace c3d::journal::sqlite

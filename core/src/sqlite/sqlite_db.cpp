@@ -1,6 +1,6 @@
 #include "c3d/core/sqlite/sqlite_db.h"
 
-namespace c3d::sqlite {
+namespace c3d::sql {
 
 namespace {
 
@@ -172,4 +172,4 @@ void Transaction::commit() {
   open_ = false;
 }
 
-}  // namespace c3d::sqlite
+}  // namespace c3d::sql

@@ -15,7 +15,7 @@
 #include "c3d/grader/exercise.h"
 #include "c3d/grader/grade_result.h"
 
-namespace c3d::sqlite {
+namespace c3d::sql {
 class Db;
 }
 
@@ -70,7 +70,7 @@ class Gradebook {
   int64_t gradings() const;
 
  private:
-  std::unique_ptr<sqlite::Db> db_;
+  std::unique_ptr<sql::Db> db_;
 };
 
 /// `c3d-grade report`: the class overview of a gradebook as HTML in `dir`

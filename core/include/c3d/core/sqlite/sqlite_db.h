@@ -1,6 +1,6 @@
 #pragma once
 // RAII wrappers of a SQLite connection, a prepared statement and a
-// transaction (target c3d::sqlite). Every failure is one thrown error carrying
+// transaction (target c3d::sqlite, namespace c3d::sql). Every failure is one thrown error carrying
 // SQLite's extended result code (SQLITE_BUSY, SQLITE_CORRUPT, ...). Column
 // readers check the stored type, because a file on disk is untrusted input and
 // SQLite's columns are dynamically typed. The store that owns a connection
@@ -14,7 +14,7 @@
 
 #include "c3d/core/errors.h"
 
-namespace c3d::sqlite {
+namespace c3d::sql {
 
 /// The default error of a connection: a message and SQLite's extended result
 /// code (0 for a failure this wrapper found that SQLite did not report).
@@ -117,4 +117,4 @@ class Transaction {
   bool open_;
 };
 
-}  // namespace c3d::sqlite
+}  // namespace c3d::sql
