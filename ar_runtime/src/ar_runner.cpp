@@ -144,7 +144,10 @@ RunSummary run_tracked(FrameSource& source, const Rig& rig, const CameraModel& c
     const double t_tracked = now_ms();
     summary.tracked_frames += out.tracked.world_visible;
     cv::Mat composed;
-    if (overlay) composed = overlay->compose(frame->image, out.tracked.world_from_camera, construction, session.layer());
+    if (overlay)
+      composed = overlay->compose(frame->image,
+                                  predict_display_poses(tracker, out.tracked, options.tracker.display_latency_s),
+                                  construction, session.layer());
     const double t_out = now_ms();
     const double total = t_out - t_in;
     latency_sum += total;

@@ -3,6 +3,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "c3d/core/interaction/pose.h"
 #include "c3d/sim/render/opencv_image.h"
 
 namespace c3d::ar {
@@ -52,6 +53,33 @@ sim::render::DisplayState Overlay::display(const interaction::InteractionLayer& 
 
 cv::Mat Overlay::compose(const cv::Mat& frame, const std::optional<Eigen::Isometry3d>& world_from_camera,
                          const Construction& construction, const interaction::InteractionLayer& layer) {
+  return draw(frame, world_from_camera, display(layer), construction);
+}
+
+cv::Mat Overlay::compose(const cv::Mat& frame, const DisplayPoses& poses, const Construction& construction,
+                         const interaction::InteractionLayer& layer) {
+  sim::render::DisplayState d = display(layer);
+  auto pose_of = [&](interaction::DeviceType type, int64_t user) -> std::optional<interaction::Pose> {
+    const auto it = poses.devices.find(interaction::device_name(type, user));
+    if (it == poses.devices.end()) return std::nullopt;
+    interaction::Pose p;
+    p.position = it->second.translation();
+    p.rotation = Eigen::Quaterniond(it->second.rotation()).normalized();
+    return p;
+  };
+  for (auto& view : d.users) {
+    if (view.pen) {
+      if (auto p = pose_of(interaction::DeviceType::Pen, view.user)) view.pen = p;
+    }
+    if (view.pip) {
+      if (auto p = pose_of(interaction::DeviceType::Pip, view.user)) view.pip = p;
+    }
+  }
+  return draw(frame, poses.world_from_camera, d, construction);
+}
+
+cv::Mat Overlay::draw(const cv::Mat& frame, const std::optional<Eigen::Isometry3d>& world_from_camera,
+                      const sim::render::DisplayState& display, const Construction& construction) {
   cv::Mat background = frame;
   if (background.channels() == 1) cv::cvtColor(background, background, cv::COLOR_GRAY2BGR);
   if (!map1_.empty()) {
@@ -60,7 +88,7 @@ cv::Mat Overlay::compose(const cv::Mat& frame, const std::optional<Eigen::Isomet
     background = undistorted;
   }
   if (!world_from_camera) return background.clone();
-  sim::render::Scene scene = builder_.build(construction, display(layer));
+  sim::render::Scene scene = builder_.build(construction, display);
   scene.background = std::make_shared<const sim::render::Image>(sim::render::image_from_mat(background));
   return sim::render::mat_from_image(renderer_->render(scene, render_camera(camera_, *world_from_camera)));
 }

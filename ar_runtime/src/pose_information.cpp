@@ -43,6 +43,14 @@ Matrix6d world_covariance_of_object(const Matrix6d& camera_covariance, const Eig
   return G * camera_covariance * G.transpose();
 }
 
+Matrix6d world_covariance_of_object(const Matrix6d& camera_covariance, const Eigen::Isometry3d& world_from_camera,
+                                    const Matrix6d& camera_pose_covariance, const Eigen::Isometry3d& camera_from_object) {
+  const Eigen::Vector3d lever = world_from_camera.linear() * camera_from_object.translation();
+  Matrix6d G = Matrix6d::Identity();
+  G.topRightCorner<3, 3>() = -skew(lever);
+  return world_covariance_of_object(camera_covariance, world_from_camera) + G * camera_pose_covariance * G.transpose();
+}
+
 Matrix6d covariance_of_inverse(const Matrix6d& camera_covariance, const Eigen::Isometry3d& camera_from_object) {
   // c = -R'^T t' with R' = exp(dtheta) R, t' = t + dp: to first order
   // dc = -R^T (dp + [t]x dtheta), and R'^T = exp(-R^T dtheta) R^T.

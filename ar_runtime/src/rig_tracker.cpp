@@ -71,10 +71,16 @@ void RigTracker::search_missed(const cv::Mat& image, std::vector<TagDetection>& 
 }
 
 std::optional<Eigen::Isometry3d> RigTracker::predict(const std::string& device, double t) const {
-  const auto it = devices_.find(device);
-  if (it == devices_.end() || !options_.filter || options_.filter_model != FilterModel::MotionModel) return std::nullopt;
-  if (it->second.phase != RigState::Phase::Tracked && it->second.phase != RigState::Phase::Missing) return std::nullopt;
-  return it->second.motion.predict(t);
+  if (!options_.filter || options_.filter_model != FilterModel::MotionModel) return std::nullopt;
+  const RigState* s = nullptr;
+  if (device == rig_.camera_device) {
+    if (options_.static_camera) return std::nullopt;
+    s = &world_;
+  } else if (const auto it = devices_.find(device); it != devices_.end()) {
+    s = &it->second;
+  }
+  if (!s || (s->phase != RigState::Phase::Tracked && s->phase != RigState::Phase::Missing)) return std::nullopt;
+  return s->motion.predict(t);
 }
 
 TrackedFrame RigTracker::process(const cv::Mat& image, int64_t index, double t) {
@@ -163,8 +169,11 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
       static_count_ = 0;
       static_position_sum_.setZero();
       static_rotation_sum_.setZero();
+      static_covariance_sum_.setZero();
     }
+    const Matrix6d covariance = covariance_of_inverse(camera_covariance(world_, *world), world->camera_from_rig);
     if (world->tags.size() == static_tags_) {
+      static_covariance_sum_ += covariance;
       Eigen::Quaterniond q(raw.rotation());
       Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
       if (static_count_ > 0 && v.dot(static_rotation_sum_) < 0) v = -v;
@@ -177,9 +186,11 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
       mean.translation() = static_position_sum_ / static_cast<double>(static_count_);
       held_world_from_camera_ = mean;
       held_raw_ = mean;
+      held_covariance_ = static_covariance_sum_ / static_cast<double>(static_count_);
     }
     out.world_from_camera = held_world_from_camera_;
     out.raw_world_from_camera = held_raw_;
+    out.camera_covariance = held_covariance_;
   } else if (world) {
     const Eigen::Isometry3d raw = world->camera_from_rig.inverse();
     out.raw_world_from_camera = raw;
@@ -190,6 +201,7 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
   } else if (options_.static_camera && held_world_from_camera_) {
     out.world_from_camera = held_world_from_camera_;
     out.raw_world_from_camera = held_raw_;
+    out.camera_covariance = held_covariance_;
   }
 
   for (const auto& d : rig_.devices) {
@@ -205,7 +217,8 @@ TrackedFrame RigTracker::process_detections(std::vector<TagDetection> detections
     // filtered camera pose times the device's would make a device at rest
     // follow the camera filter's lag whenever the head turns: 2-3 cm.)
     track.raw_world_from_device = *out.raw_world_from_camera * p->camera_from_rig;
-    track.covariance = world_covariance_of_object(camera_covariance(s, *p), *out.raw_world_from_camera);
+    track.covariance = world_covariance_of_object(camera_covariance(s, *p), *out.raw_world_from_camera,
+                                                  out.camera_covariance, p->camera_from_rig);
     track.world_from_device = smooth(s, track.raw_world_from_device, track.covariance, t);
     track.tags = p->tags;
     track.rms_px = p->rms_px;

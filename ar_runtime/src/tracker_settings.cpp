@@ -96,6 +96,7 @@ void read_motion_filter(const Fields& f, MotionModelParams& p) {
     g.number("mean_mode_time", p.mean_mode_time, 0, false, kLarge);
     g.number("initial_speed", p.initial_speed, 0, false, kLarge);
     g.number("initial_angular_speed", p.initial_angular_speed, 0, false, kLarge);
+    g.flag("position_per_axis", p.position_per_axis);  // absent: one set of models, as before
   }
 }
 
@@ -114,9 +115,11 @@ nlohmann::ordered_json tracker_settings_to_json(const TrackerOptions& o) {
                         {"moving_position_q", m.moving_position_q}, {"moving_rotation_q", m.moving_rotation_q},
                         {"steady_position_q", m.steady_position_q}, {"steady_rotation_q", m.steady_rotation_q},
                         {"mean_mode_time", m.mean_mode_time},       {"initial_speed", m.initial_speed},
-                        {"initial_angular_speed", m.initial_angular_speed}};
+                        {"initial_angular_speed", m.initial_angular_speed},
+                        {"position_per_axis", m.position_per_axis}};
   j["corner_noise_frames"] = o.corner_noise_frames;
   j["search_missed"] = o.search_missed;
+  j["display_latency_s"] = o.display_latency_s;
   j["pose"] = {{"max_rms_px", limit_json(o.pose.max_rms_px)},
                {"refine", o.pose.refine},
                {"border_margin_px", o.pose.border_margin_px},
@@ -152,6 +155,7 @@ TrackerOptions tracker_settings_from_json(const nlohmann::ordered_json& j, const
   read_motion_filter(f, o.motion_filter);
   f.number("corner_noise_frames", o.corner_noise_frames, 1, true, 1e6);
   f.flag("search_missed", o.search_missed);
+  f.number("display_latency_s", o.display_latency_s, 0, true, 10);
   if (const auto* v = f.child("pose")) {
     const Fields p(*v, f.where("pose"));
     p.limit("max_rms_px", o.pose.max_rms_px);

@@ -19,6 +19,7 @@ struct RunArgs {
   std::string camera_url, video, images, calib, rig, record, out, video_out, save_camera, keys, exercise, student;
   std::string key_file, place, start_time;
   bool desktop = false, show = false, no_latency = false, static_camera = false, no_filter = false;
+  double display_latency_ms = 0;
   double fps = 30;
   int64_t max_frames = -1;
   int width = 0, height = 0;
@@ -57,6 +58,7 @@ int run(const RunArgs& a) {
     o.fps = a.fps;
     o.tracker.static_camera = a.static_camera;
     o.tracker.filter = !a.no_filter;
+    o.tracker.display_latency_s = a.display_latency_ms / 1000;
     if (!a.exercise.empty()) {
       const ExerciseStart start = read_exercise_start(a.exercise);
       o.session.given = start.given;
@@ -137,6 +139,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--no-latency", a->no_latency, "Do not journal per-frame latency (byte-identical journals of a file)");
   cmd->add_flag("--static-camera", a->static_camera, "The camera stands still (on the table)");
   cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing");
+  cmd->add_option("--display-latency", a->display_latency_ms,
+                  "Milliseconds from capture to display: the overlay draws the poses predicted for then (default 0)")
+      ->check(CLI::Range(0.0, 10000.0));
   cmd->callback([a] {
     if (a->camera < 0 && a->camera_url.empty() && a->video.empty() && a->images.empty() && !a->desktop) {
       std::cerr << "c3d-ar run: one of --camera, --camera-url, --video, --images or --desktop is needed\n";

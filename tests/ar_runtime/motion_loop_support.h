@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <opencv2/imgproc.hpp>
 
 #include "ar_test_support.h"
@@ -133,13 +134,14 @@ struct MotionLoopOptions {
   int sub_frames = 5;            // exposure samples averaged (1: no motion blur)
   int supersample = 2;
   WebcamEffects effects{0.7, 2.0, 85, 1};
+  CameraModel camera = motion_loop_webcam();  // the real camera (its lens)
 };
 
 /// Frame i of the script as the webcam films it (BGR).
 class MotionFilm {
  public:
   MotionFilm(const Rig& rig, const MotionScript& script, MotionLoopOptions options = {})
-      : script_(script), options_(options), scene_(rig), real_(motion_loop_webcam()),
+      : script_(script), options_(options), scene_(rig), real_(options.camera),
         ideal_(WebcamSimulator::ideal_for(real_)), webcam_(real_, ideal_, options.effects) {}
 
   const CameraModel& camera() const { return real_; }
@@ -193,6 +195,9 @@ class MotionFilm {
 /// Errors of one device in one phase (millimetres, degrees).
 struct PhaseErrors {
   std::vector<double> raw_mm, filtered_mm, journaled_mm, raw_deg, journaled_deg;
+  /// The raw position's normalised error e^T C^-1 e (C: the tracker's
+  /// position covariance): 3 on average for a right covariance.
+  std::vector<double> raw_nees;
   int in_view = 0, tracked = 0;
 };
 
@@ -200,6 +205,12 @@ inline double median_of(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+inline double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0 : sum / static_cast<double>(v.size());
 }
 
 /// The spread about the mean (RMS, millimetres) of positions over frames at rest.
@@ -263,20 +274,27 @@ inline MotionLoopResult run_motion_loop(const Rig& rig, const MotionScript& scri
       const bool hidden_now = device == "pen0" && script.pen_hidden(t);
       if (!hidden_now) ++e.in_view;
       std::optional<Eigen::Isometry3d> raw, filtered;
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
       if (is_camera) {
         if (outcome.tracked.world_visible && outcome.tracked.raw_world_from_camera) {
           Eigen::Isometry3d r = *outcome.tracked.raw_world_from_camera;
           r.linear() = r.linear() * Eigen::Vector3d(1, -1, -1).asDiagonal();
           raw = r;
+          covariance = outcome.tracked.camera_covariance.topLeftCorner<3, 3>();
         }
       } else {
         for (const auto& d : outcome.tracked.devices)
           if (d.device == device) {
             raw = d.raw_world_from_device;
             filtered = d.world_from_device;
+            covariance = d.covariance.topLeftCorner<3, 3>();
           }
       }
       if (raw && !hidden_now) ++e.tracked;
+      if (raw && covariance.determinant() > 0) {
+        const Vec3 error = raw->translation() - pose.translation();
+        e.raw_nees.push_back(error.dot(covariance.ldlt().solve(error)));
+      }
       if (raw) {
         e.raw_mm.push_back(1000 * (raw->translation() - pose.translation()).norm());
         e.raw_deg.push_back(angle_deg(raw->linear(), pose.linear()));
@@ -327,6 +345,8 @@ inline void print_motion_loop(const char* name, const MotionLoopResult& r) {
                   name, device.c_str(), phase.c_str(), e.tracked, e.in_view, median_of(e.raw_mm), p95(e.raw_mm),
                   median_of(e.raw_deg), median_of(e.filtered_mm), p95(e.filtered_mm), median_of(e.journaled_mm),
                   p95(e.journaled_mm), max_of(e.journaled_mm), median_of(e.journaled_deg));
+      std::printf("%s %s %-7s: raw normalised error squared mean %.2f median %.2f (3 and 2.37 for a right covariance)\n",
+                  name, device.c_str(), phase.c_str(), mean_of(e.raw_nees), median_of(e.raw_nees));
     }
     if (r.rest_raw.count(device))
       std::printf("%s %s jitter at rest: raw %.4f mm, journaled %.4f mm\n", name, device.c_str(),

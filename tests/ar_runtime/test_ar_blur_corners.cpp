@@ -120,5 +120,35 @@ TEST(ArBlurCorners, TheCornersOfATagBlurredByItsMotionStayAtItsMidExposurePositi
   EXPECT_LT(rms_of(b.along), 0.6);
 }
 
+TEST(ArBlurCorners, DISABLED_WhereTheNoiseAlongTheImageXComesFrom) {
+  struct Variant {
+    const char* name;
+    test::MotionLoopOptions options;
+  };
+  std::vector<Variant> variants;
+  auto add = [&](const char* name, auto change) {
+    test::MotionLoopOptions o;
+    o.sub_frames = 1;
+    change(o);
+    variants.push_back({name, o});
+  };
+  add("as the loop", [](auto&) {});
+  add("no lens distortion", [](auto& o) { o.camera.distortion = {0, 0, 0, 0, 0}; });
+  add("no noise, no jpeg", [](auto& o) { o.effects.noise_sigma = 0; o.effects.jpeg_quality = 0; });
+  add("no jpeg", [](auto& o) { o.effects.jpeg_quality = 0; });
+  add("no distortion, noise, jpeg", [](auto& o) {
+    o.camera.distortion = {0, 0, 0, 0, 0};
+    o.effects.noise_sigma = 0;
+    o.effects.jpeg_quality = 0;
+  });
+  add("5 sub-frames, no distortion", [](auto& o) { o.sub_frames = 5; o.camera.distortion = {0, 0, 0, 0, 0}; });
+  for (const auto& v : variants) {
+    const CornerErrors e = measure(v.options, 14);
+    std::printf("noise source: %-28s along mean %+.3f rms %.3f, across mean %+.3f rms %.3f, width mean %+.3f rms %.3f (%zu)\n",
+                v.name, mean_of(e.along), rms_of(e.along), mean_of(e.across), rms_of(e.across), mean_of(e.width),
+                rms_of(e.width), e.width.size());
+  }
+}
+
 }  // namespace
 }  // namespace c3d::ar

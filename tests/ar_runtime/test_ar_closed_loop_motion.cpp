@@ -91,6 +91,15 @@ TEST(ArClosedLoopMotion, JournaledPosesKeepUpWithMotionAndCalmTheRests) {
     EXPECT_LE(p95(strokes.raw_mm), 7.0) << "seed " << seed;
     // Hidden for a moment: no journaled sample more than 10 mm off.
     EXPECT_LE(r.worst_journaled_after_hidden_mm, 10.0) << "seed " << seed;
+    // The same detections with models per axis of the position (the depth
+    // apart): measured, not the default (docs/ar.md).
+    TrackerOptions per_axis = options;
+    per_axis.motion_filter.position_per_axis = true;
+    for (const MotionPhase phase : {MotionPhase::Strokes, MotionPhase::Sine}) {
+      const auto e = retracked_errors(rig, film.camera(), per_axis, script, r.journaled, "pen0", phase);
+      std::printf("motion loop seed %d pen0 %s, position models per axis: journaled median %.3f p95 %.3f mm\n",
+                  static_cast<int>(seed), test::phase_name(phase), median_of(e), p95(e));
+    }
     if (seed != 1) continue;
 
     // The same detections through the One Euro filters that sessions used

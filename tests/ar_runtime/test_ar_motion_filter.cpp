@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <random>
 
 #include <Eigen/Cholesky>
@@ -128,6 +130,71 @@ TEST(ArMotionFilter, ASlowSwayOfAboutOneSigmaAFrameIsFollowedWithoutLag) {
   }
 }
 
+/// A hand's stroke across the view: 0.25 m/s back and forth over 18 cm,
+/// reversing within 0.1 s (its corners rounded), at a constant depth.
+Eigen::Vector3d stroke(double t) {
+  const double speed = 0.25, half = 0.09, period = 4 * half / speed;
+  auto triangle = [&](double u) {
+    const double x = std::fmod(u + 10 * period, period);
+    return x < period / 2 ? -half + speed * x : 3 * half - speed * x;
+  };
+  double sum = 0;
+  for (int i = 0; i < 20; ++i) sum += triangle(t - 0.1 * (i + 0.5) / 20);
+  return Eigen::Vector3d(sum / 20, 0.01, 0.55);
+}
+
+TEST(ArMotionFilter, PerAxisModelsAverageTheDepthOfAStrokeAcrossTheRay) {
+  // A tag's depth is some 15 times less certain than its place across the
+  // image (3 mm against 0.2 mm). With models per axis (position_per_axis)
+  // the depth of a stroke across the ray, which the stroke does not change,
+  // stays with the rest or steady model while the lateral axes manoeuvre;
+  // with one set of models for the whole position every axis follows each
+  // frame. With the ray turned by 20 degrees from the stroke's normal the
+  // depth axis sees a third of the reversals and the gain is gone (printed:
+  // why the option is off by default, docs/ar.md).
+  auto run = [&](double turn_deg, bool per_axis, unsigned seed) {
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(turn_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Vector3d sigma(2e-4, 2e-4, 3e-3);
+    Matrix6d C = diagonal_covariance(1, 1e-3);
+    C.topLeftCorner<3, 3>() = turn * sigma.cwiseAbs2().asDiagonal() * turn.transpose();
+    const Eigen::Matrix3d L = Eigen::LLT<Eigen::Matrix3d>(C.topLeftCorner<3, 3>()).matrixL();
+    MotionModelParams params;
+    params.position_per_axis = per_axis;
+    MotionModelFilter f(params);
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> n(0, 1);
+    double depth_raw = 0, depth = 0, lateral_raw = 0, lateral = 0;
+    int count = 0;
+    for (int i = 0; i < 240; ++i) {
+      const double t = i / 30.0;
+      const Eigen::Vector3d truth = stroke(t);
+      const Eigen::Vector3d measured = truth + L * Eigen::Vector3d(n(rng), n(rng), n(rng));
+      const Eigen::Vector3d e = turn.transpose() * (f.filter(at(measured), C, t).translation() - truth);
+      const Eigen::Vector3d r = turn.transpose() * (measured - truth);
+      if (t < 1.0) continue;
+      depth_raw += r.z() * r.z();
+      depth += e.z() * e.z();
+      lateral_raw += r.head<2>().squaredNorm();
+      lateral += e.head<2>().squaredNorm();
+      ++count;
+    }
+    return Eigen::Vector4d(std::sqrt(depth_raw / count), std::sqrt(depth / count), std::sqrt(lateral_raw / count),
+                           std::sqrt(lateral / count));
+  };
+  for (const unsigned seed : {21u, 22u, 23u}) {
+    for (const double turn : {0.0, 20.0}) {
+      const Eigen::Vector4d axes = run(turn, true, seed), joint = run(turn, false, seed);
+      std::printf("stroke seed %u, ray turned %.0f deg: depth raw %.3f, per axis %.3f, joint %.3f mm; lateral raw %.3f, "
+                  "per axis %.3f, joint %.3f mm\n",
+                  seed, turn, 1e3 * axes(0), 1e3 * axes(1), 1e3 * joint(1), 1e3 * axes(2), 1e3 * axes(3), 1e3 * joint(3));
+      if (turn != 0.0) continue;
+      EXPECT_LT(axes(1), 0.6 * joint(1)) << "seed " << seed;
+      EXPECT_LT(axes(1), 0.6 * axes(0)) << "seed " << seed;
+      EXPECT_LT(axes(3), 1.1 * axes(2)) << "seed " << seed;
+    }
+  }
+}
+
 TEST(ArMotionFilter, RepeatedTimeReturnsThePreviousEstimate) {
   MotionModelFilter f;
   const Matrix6d C = diagonal_covariance(2e-4, 1e-3);
@@ -227,6 +294,32 @@ TEST(ArPoseInformation, CovarianceOfTheInverseIsItsFirstOrderChange) {
     if (k < 3) Tp.translation()[k] += h;
     else Tp.linear() = Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(k - 3)).toRotationMatrix() * T.linear();
     const Eigen::Isometry3d a = T.inverse(), b = Tp.inverse();
+    Eigen::Matrix<double, 6, 1> g;
+    const Eigen::AngleAxisd turn(b.linear() * a.linear().transpose());
+    g << (b.translation() - a.translation()) / h, turn.angle() * turn.axis() / h;
+    EXPECT_LT((G - g * g.transpose()).norm(), 1e-5) << k;
+  }
+}
+
+TEST(ArPoseInformation, TheCameraPoseUncertaintyReachesTheDeviceWithItsLeverArm) {
+  // The device's world pose W D under a perturbed camera pose (c + dc,
+  // exp(dphi) R_wc): the added covariance is g g^T for the column g of the
+  // first-order change of (position, rotation) of W D, checked against finite
+  // differences; the device's own covariance is carried as before.
+  const Eigen::Isometry3d W = test::pose({0.1, -0.6, 0.5}, 110, Vec3(1, -0.3, 0.2));
+  const Eigen::Isometry3d D = test::pose({0.04, -0.02, 0.55}, 160, Vec3(0.2, 1, 0.1));
+  Matrix6d own = Matrix6d::Zero();
+  own.diagonal() << 1e-8, 2e-8, 9e-8, 1e-6, 2e-6, 3e-6;
+  EXPECT_LT((world_covariance_of_object(own, W, Matrix6d::Zero(), D) - world_covariance_of_object(own, W)).norm(), 1e-18);
+  for (int k = 0; k < 6; ++k) {
+    Matrix6d C = Matrix6d::Zero();
+    C(k, k) = 1;
+    const Matrix6d G = world_covariance_of_object(Matrix6d::Zero(), W, C, D);
+    const double h = 1e-6;
+    Eigen::Isometry3d Wp = W;
+    if (k < 3) Wp.translation()[k] += h;
+    else Wp.linear() = Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(k - 3)).toRotationMatrix() * W.linear();
+    const Eigen::Isometry3d a = W * D, b = Wp * D;
     Eigen::Matrix<double, 6, 1> g;
     const Eigen::AngleAxisd turn(b.linear() * a.linear().transpose());
     g << (b.translation() - a.translation()) / h, turn.angle() * turn.axis() / h;

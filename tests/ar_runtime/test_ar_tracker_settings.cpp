@@ -22,6 +22,7 @@ TrackerOptions unusual() {
   o.motion_filter = {2e-6, 3e-4, 4.0, 90.0, 0.25, 1.5, 2.5};
   o.corner_noise_frames = 12;
   o.search_missed = false;
+  o.display_latency_s = 0.045;
   o.pose.max_rms_px = 3.5;
   o.pose.refine = false;
   o.pose.border_margin_px = 4;
@@ -52,6 +53,7 @@ TEST(ArTrackerSettings, EveryFieldRoundTrips) {
   EXPECT_EQ(r.motion_filter.mean_mode_time, 0.25);
   EXPECT_EQ(r.corner_noise_frames, 12);
   EXPECT_FALSE(r.search_missed);
+  EXPECT_EQ(r.display_latency_s, 0.045);
   EXPECT_EQ(r.pose.candidate_tags, 3);
   EXPECT_FALSE(r.pose.use_prior);
   EXPECT_EQ(r.pose.outlier_tag_rms_px, 1.25);
@@ -93,10 +95,16 @@ TEST(ArTrackerSettings, AMotionFilterRecordedWithoutTheSteadyModelReadsWithout) 
   auto before = today;
   before["motion_filter"].erase("steady_position_q");
   before["motion_filter"].erase("steady_rotation_q");
+  before["motion_filter"].erase("position_per_axis");
   const TrackerOptions r = tracker_settings_from_json(before, "h");
   EXPECT_EQ(r.motion_filter.steady_position_q, 0);
   EXPECT_EQ(r.motion_filter.steady_rotation_q, 0);
   EXPECT_EQ(r.motion_filter.moving_position_q, TrackerOptions{}.motion_filter.moving_position_q);
+  // Nor had it models per axis of the position, which today's settings name.
+  EXPECT_FALSE(r.motion_filter.position_per_axis);
+  auto per_axis = today;
+  per_axis["motion_filter"]["position_per_axis"] = true;
+  EXPECT_TRUE(tracker_settings_from_json(per_axis, "h").motion_filter.position_per_axis);
 }
 
 TEST(ArTrackerSettings, UnboundedLimitsAreWrittenAndReadAsNull) {
@@ -132,6 +140,7 @@ TEST(ArTrackerSettings, AWrongValueIsAnErrorNamingItsKey) {
       {R"({"motion_filter": {"steady_position_q": -1}})", "h.motion_filter.steady_position_q: must be at least 0"},
       {R"({"corner_noise_frames": 0.5})", "h.corner_noise_frames: must be at least 1"},
       {R"({"search_missed": "yes"})", "h.search_missed: must be true or false"},
+      {R"({"display_latency_s": -0.01})", "h.display_latency_s: must be at least 0"},
   };
   for (const auto& [text, message] : cases) {
     try {

@@ -59,17 +59,30 @@ struct MotionModelParams {
   /// pen's 0.8 m/s^2 curves by 1.5 sigma.)
   double steady_position_q = 1.0 / 30;
   double steady_rotation_q = 9.0 / 30;
+  /// Each axis of the position its own models: the axis along which the
+  /// measurement is least certain (for a tag, nearly the camera's ray:
+  /// depth) and two across it, so that a stroke across the view manoeuvres
+  /// across it while the depth, which a tag fixes ten to twenty times worse,
+  /// stays with the rest or steady model. Off by default: on the
+  /// continuous-motion loop it lowered the strokes' p95 by 5-9 % but raised
+  /// their median by 13 % and the sinusoids' p95 by 9-32 % (a stroke is
+  /// never quite across the ray, and the depth axis then sees part of its
+  /// reversals; docs/ar.md).
+  bool position_per_axis = false;
 };
 
-/// Three models of one 3-vector (a position, or a rotation vector): at rest,
-/// in steady motion and manoeuvring (both at constant velocity, with small
-/// and large accelerations), and their probabilities: one step of the IMM is
-/// predict, then update. The building block of MotionModelFilter, public for
-/// its tests.
-struct RestOrMotionModels {
+/// Three models of one D-vector (a position, one of its coordinates, or a
+/// rotation vector): at rest, in steady motion and manoeuvring (both at
+/// constant velocity, with small and large accelerations), and their
+/// probabilities: one step of the IMM is predict, then update. The building
+/// block of MotionModelFilter, public for its tests.
+template <int D>
+struct RestOrMotionModelsOf {
   static constexpr int kModels = 3;  // 0 at rest, 1 steady motion, 2 manoeuvring
-  using State = Eigen::Matrix<double, 6, 1>;  // value, rate
-  using Covariance = Eigen::Matrix<double, 6, 6>;
+  using Value = Eigen::Matrix<double, D, 1>;
+  using ValueCovariance = Eigen::Matrix<double, D, D>;
+  using State = Eigen::Matrix<double, 2 * D, 1>;  // value, rate
+  using Covariance = Eigen::Matrix<double, 2 * D, 2 * D>;
   State x[kModels] = {State::Zero(), State::Zero(), State::Zero()};
   Covariance P[kModels] = {Covariance::Zero(), Covariance::Zero(), Covariance::Zero()};
   double mu[kModels] = {0.5, 0, 0.5};
@@ -79,18 +92,19 @@ struct RestOrMotionModels {
 
   /// The models at z with that covariance, their rates unknown to `speed`
   /// (one sigma), equally likely.
-  void start(const Eigen::Vector3d& z, const Eigen::Matrix3d& covariance, double speed);
+  void start(const Value& z, const ValueCovariance& covariance, double speed);
   /// Mixes the models, then moves each over dt with its process noise q[j]
   /// (q[0] the rest model's random walk, q[1] and q[2] the moving models'
   /// accelerations). A model leaves for each other one with p_switch / (number of others).
   void predict(double dt, const double q[kModels], double p_switch);
   /// Corrects each model by a measurement z of covariance R and weighs them by their likelihoods.
-  void update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R);
+  void update(const Value& z, const ValueCovariance& R);
   /// Subtracts d from both models' values (a change of reference).
-  void shift(const Eigen::Vector3d& d);
+  void shift(const Value& d);
   State estimate() const;
-  Eigen::Vector3d predicted_value() const;
+  Value predicted_value() const;
 };
+using RestOrMotionModels = RestOrMotionModelsOf<3>;
 
 class MotionModelFilter {
  public:
@@ -105,7 +119,8 @@ class MotionModelFilter {
   /// shown later than it was taken, or a device missed for a frame).
   std::optional<Eigen::Isometry3d> predict(double t) const;
   /// The probabilities that the device moves and that it turns (either moving model).
-  double moving_probability() const { return primed_ ? position_.mu[1] + position_.mu[2] : 0.0; }
+  /// (per axis: the largest of the axes')
+  double moving_probability() const;
   double turning_probability() const { return primed_ ? rotation_.mu[1] + rotation_.mu[2] : 0.0; }
   void reset() { primed_ = false; }
   bool primed() const { return primed_; }
@@ -113,11 +128,20 @@ class MotionModelFilter {
  private:
   Eigen::Isometry3d estimate() const;
 
+  /// The position, rate and mode probabilities per axis re-expressed on new
+  /// axes (a small turn a frame: the cross-axis covariances are dropped).
+  void turn_axes(const Eigen::Matrix3d& axes);
+  Eigen::Vector3d position() const;
+  Eigen::Vector3d velocity() const;
+
   MotionModelParams params_;
   bool primed_ = false;
   double t_ = 0;
   Eigen::Matrix3d reference_ = Eigen::Matrix3d::Identity();  // the rotation vectors are relative to it
   RestOrMotionModels position_, rotation_;
+  // position_per_axis: the axes (columns, world frame) and each one's models.
+  Eigen::Matrix3d axes_ = Eigen::Matrix3d::Identity();
+  RestOrMotionModelsOf<1> axis_[3];
 };
 
 }  // namespace c3d::ar

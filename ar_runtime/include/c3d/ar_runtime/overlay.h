@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "c3d/ar_runtime/camera_model.h"
+#include "c3d/ar_runtime/display_prediction.h"
 #include "c3d/core/construction.h"
 #include "c3d/core/interaction/interaction_layer.h"
 #include "c3d/sim/render/camera.h"
@@ -43,12 +44,19 @@ class Overlay {
   /// (undistorted) with nothing drawn.
   cv::Mat compose(const cv::Mat& frame, const std::optional<Eigen::Isometry3d>& world_from_camera,
                   const Construction& construction, const interaction::InteractionLayer& layer);
+  /// The same drawn with the poses predicted for the moment the frame is
+  /// shown (display_prediction.h): the camera's, and each user's pen and PIP
+  /// where `poses` has them instead of the layer's last samples.
+  cv::Mat compose(const cv::Mat& frame, const DisplayPoses& poses, const Construction& construction,
+                  const interaction::InteractionLayer& layer);
   /// Desktop mode: the scene from a renderer camera over the clear colour.
   cv::Mat render(const sim::render::Camera& camera, const Construction& construction,
                  const interaction::InteractionLayer& layer);
 
  private:
   sim::render::DisplayState display(const interaction::InteractionLayer& layer) const;
+  cv::Mat draw(const cv::Mat& frame, const std::optional<Eigen::Isometry3d>& world_from_camera,
+               const sim::render::DisplayState& display, const Construction& construction);
 
   CameraModel camera_;
   OverlayOptions options_;

@@ -34,6 +34,15 @@ PoseInformation pose_information(const WeightedCorners& corners, const CameraMod
 /// camera's pose taken as exact: both blocks turn by world_from_camera's rotation.
 Matrix6d world_covariance_of_object(const Matrix6d& camera_covariance, const Eigen::Isometry3d& world_from_camera);
 
+/// The object's world pose covariance with the camera's own pose uncertainty
+/// added: `camera_pose_covariance` over the camera's position and rotation in
+/// the world (left perturbations, as covariance_of_inverse gives them), the
+/// two errors independent (different tags). A camera turned by dphi moves the
+/// object by dphi x (p - c), so the position block gains the lever arm:
+/// dp = dc - [p - c]x dphi, dtheta = dphi.
+Matrix6d world_covariance_of_object(const Matrix6d& camera_covariance, const Eigen::Isometry3d& world_from_camera,
+                                    const Matrix6d& camera_pose_covariance, const Eigen::Isometry3d& camera_from_object);
+
 /// The same covariance carried to the camera's pose in the object's frame,
 /// (camera_from_object)^-1: the position of the camera and its rotation,
 /// each a left perturbation in the object's frame.

@@ -54,6 +54,11 @@ struct TrackerOptions {
   /// the board hides some and must not shake the world), and is kept while
   /// the board is hidden.
   bool static_camera = false;
+  /// Seconds from a frame's capture to its display: the overlay draws the
+  /// poses predicted for then (display_prediction.h); the journal keeps the
+  /// frame's. 0 for a video see-through display that shows the overlay over
+  /// the frame it was tracked on (both are late alike, so they line up).
+  double display_latency_s = 0;
 };
 
 /// A device with a pose in this frame.
@@ -66,7 +71,8 @@ struct DeviceTrack {
   /// The rig's button marker says pressed (false for a device without one).
   bool button = false;
   /// The raw pose's covariance over (position, rotation vector) in the world
-  /// frame, from its corners and the measured corner noise.
+  /// frame, from its corners and the measured corner noise, the camera's
+  /// pose uncertainty (TrackedFrame::camera_covariance) included.
   Matrix6d covariance = Matrix6d::Zero();
 };
 
@@ -87,7 +93,11 @@ struct TrackedFrame {
   std::optional<Eigen::Isometry3d> raw_world_from_camera;
   bool world_visible = false;  // the board was seen in this frame (not held)
   /// The raw camera pose's covariance over (position, rotation vector) in the
-  /// world frame, while the board is seen and the camera moves.
+  /// world frame: this frame's board fit for a moving camera; for a static
+  /// camera the held mean's, the mean of its views' covariances (the views
+  /// see the same board in the same pixels, so their errors are taken as
+  /// correlated: the mean is no better than a view). Zero before the board
+  /// was seen.
   Matrix6d camera_covariance = Matrix6d::Zero();
   std::vector<DeviceTrack> devices;  // in the rig's device order
   std::vector<TrackingEvent> events;
@@ -107,8 +117,9 @@ class RigTracker {
   const TrackerOptions& options() const { return options_; }
   TagDetector& detector() { return detector_; }
   /// A device's filtered pose carried forward to time t by the motion model
-  /// (for a frame shown later than it was taken); nullopt without the motion
-  /// model or while the device is not tracked.
+  /// (for a frame shown later than it was taken; display_prediction.h); the
+  /// camera device's for a moving camera. nullopt without the motion model or
+  /// while the device is not tracked.
   std::optional<Eigen::Isometry3d> predict(const std::string& device, double t) const;
 
  private:
@@ -152,6 +163,8 @@ class RigTracker {
   int64_t static_count_ = 0;
   Eigen::Vector3d static_position_sum_ = Eigen::Vector3d::Zero();
   Eigen::Vector4d static_rotation_sum_ = Eigen::Vector4d::Zero();
+  Matrix6d static_covariance_sum_ = Matrix6d::Zero();
+  Matrix6d held_covariance_ = Matrix6d::Zero();
 };
 
 }  // namespace c3d::ar

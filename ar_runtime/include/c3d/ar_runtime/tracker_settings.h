@@ -15,8 +15,8 @@ namespace c3d::ar {
 /// "d_cutoff"}, "rotation_filter": {...}, "lost_after_frames", "filter_model"
 /// ("motion_model" or "one_euro"), "motion_filter": {"still_position_q",
 /// "still_rotation_q", "moving_position_q", "moving_rotation_q",
-/// "steady_position_q", "steady_rotation_q", "mean_mode_time", "initial_speed", "initial_angular_speed"},
-/// "corner_noise_frames", "search_missed", "pose":
+/// "steady_position_q", "steady_rotation_q", "mean_mode_time", "initial_speed", "initial_angular_speed", "position_per_axis"},
+/// "corner_noise_frames", "search_missed", "display_latency_s", "pose":
 /// {"max_rms_px", "refine", "border_margin_px", "outlier_tag_rms_px",
 /// "candidate_tags", "use_prior"}, "detector": {"family", "quad_decimate",
 /// "quad_sigma", "refine_edges", "decode_sharpening", "max_hamming"}}.
