@@ -83,7 +83,12 @@ TEST_P(SynthSession, DesktopAndNoisyPerformancesBuildTheSameObjects) {
   desk.desktop = true;
   SynthOptions noisy;
   noisy.noise = {.position = 0.0005, .rotation = 0.2, .latency = 0.015, .drop = 0.01};
+  // Desktop mode gives samples only at key presses, so no animation can run
+  // there (the synthesizer refuses one): an animated script is performed with noise only.
+  bool animates = false;
+  for (const auto& c : script.commands) animates = animates || (c.command.value("op", "") == "set" && c.command.contains("drag"));
   for (const SynthOptions& o : {desk, noisy}) {
+    if (o.desktop && animates) continue;
     MemoryJournal j;
     SynthResult r;
     ASSERT_NO_THROW(r = synthesize(script, o, j)) << (o.desktop ? "desktop" : "noise");

@@ -115,9 +115,9 @@ void Student::animate(const ScriptCommand& sc, int64_t user) {
   if (once && !(std::abs(value - end) <= 1e-12 * std::max(1.0, std::abs(end))))
     fail(sc.line, "pen and PIP run an animation once to the end of its range: '" + field + "' must be " +
                       ordered_json(end).dump() + " (Run once), not " + ordered_json(value).dump());
-  if (!once && p_.desktop())
-    fail(sc.line, "a back-and-forth run is stopped by pressing Animate at the right sample: tracked mode only "
-                  "(desktop mode runs animations once)");
+  if (p_.desktop())
+    fail(sc.line, "desktop mode gives samples only at key presses, so an animation cannot run there: "
+                  "perform animations in tracked mode");
   if (!once && !(value < end))
     fail(sc.line, "a back-and-forth run stops on its way back from the end of its range: '" + field +
                       "' must be below " + ordered_json(end).dump() + ", not " + ordered_json(value).dump());
