@@ -139,6 +139,13 @@ TEST(ArClosedLoopMotion, AHeadCameraThatKeepsMovingIsFollowedWithoutLag) {
       EXPECT_LE(p95(sine.journaled_mm), 1.2 * p95(sine.raw_mm)) << device << " seed " << seed;
       EXPECT_LE(pooled_jitter_mm(r.rest_journaled.at(device)), 0.5 * pooled_jitter_mm(r.rest_raw.at(device)))
           << device << " seed " << seed;
+      // The covariances the filter is given match the errors: the raw
+      // position's normalised error squared averages 3 for a right one. The
+      // devices' include the moving camera's pose error (without it the
+      // PIP's averaged 200: measured 1.4-1.5 with it, the pen 2.8-2.9, the
+      // head 2.8-3.0).
+      EXPECT_GE(test::mean_of(sine.raw_nees), 1.0) << device << " seed " << seed;
+      EXPECT_LE(test::mean_of(sine.raw_nees), 6.0) << device << " seed " << seed;
     }
     // Without the steady model (the filter as first recorded) the head's
     // sway, about one sigma of its pose a frame, fits neither the rest nor
