@@ -120,34 +120,32 @@ TEST(ArBlurCorners, TheCornersOfATagBlurredByItsMotionStayAtItsMidExposurePositi
   EXPECT_LT(rms_of(b.along), 0.6);
 }
 
-TEST(ArBlurCorners, DISABLED_WhereTheNoiseAlongTheImageXComesFrom) {
-  struct Variant {
-    const char* name;
-    test::MotionLoopOptions options;
-  };
-  std::vector<Variant> variants;
-  auto add = [&](const char* name, auto change) {
+TEST(ArBlurCorners, TheErrorAlongTheMotionIsNotTheSensorsNoiseTheLensOrTheJpeg) {
+  // Without motion blur the back tag's corners are 6 times further off
+  // along the motion (the image's x) than across it. Switching off the lens
+  // distortion, the sensor noise and the JPEG leaves that error as it is
+  // (measured 0.253 px RMS as the loop films, 0.236 px with none of them;
+  // across 0.044, 0.041): it is deterministic, a function of where the edges
+  // fall on the pixel grid, which changes along the motion only (the painter's
+  // 2x supersampling and the detector's edge fit), not noise that weights
+  // could average. With the exposure's blur (5 sub-frames, no lens) 0.380 px.
+  auto errors = [](bool effects) {
     test::MotionLoopOptions o;
     o.sub_frames = 1;
-    change(o);
-    variants.push_back({name, o});
+    if (!effects) {
+      o.camera.distortion = {0, 0, 0, 0, 0};
+      o.effects.noise_sigma = 0;
+      o.effects.jpeg_quality = 0;
+    }
+    return measure(o, 14);
   };
-  add("as the loop", [](auto&) {});
-  add("no lens distortion", [](auto& o) { o.camera.distortion = {0, 0, 0, 0, 0}; });
-  add("no noise, no jpeg", [](auto& o) { o.effects.noise_sigma = 0; o.effects.jpeg_quality = 0; });
-  add("no jpeg", [](auto& o) { o.effects.jpeg_quality = 0; });
-  add("no distortion, noise, jpeg", [](auto& o) {
-    o.camera.distortion = {0, 0, 0, 0, 0};
-    o.effects.noise_sigma = 0;
-    o.effects.jpeg_quality = 0;
-  });
-  add("5 sub-frames, no distortion", [](auto& o) { o.sub_frames = 5; o.camera.distortion = {0, 0, 0, 0, 0}; });
-  for (const auto& v : variants) {
-    const CornerErrors e = measure(v.options, 14);
-    std::printf("noise source: %-28s along mean %+.3f rms %.3f, across mean %+.3f rms %.3f, width mean %+.3f rms %.3f (%zu)\n",
-                v.name, mean_of(e.along), rms_of(e.along), mean_of(e.across), rms_of(e.across), mean_of(e.width),
-                rms_of(e.width), e.width.size());
-  }
+  const CornerErrors loop = errors(true), clean = errors(false);
+  ASSERT_GT(clean.along.size(), 60u);
+  std::printf("blur corners, no blur: along rms %.3f px as filmed, %.3f without lens, noise and JPEG; across %.3f, %.3f\n",
+              rms_of(loop.along), rms_of(clean.along), rms_of(loop.across), rms_of(clean.across));
+  EXPECT_GT(rms_of(clean.along), 0.15);
+  EXPECT_GT(rms_of(clean.along), 0.8 * rms_of(loop.along));
+  EXPECT_LT(rms_of(clean.across), 0.1);
 }
 
 }  // namespace
