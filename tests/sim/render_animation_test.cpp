@@ -50,11 +50,12 @@ TimedRun first_run(const journal::JournalReader& reader) {
         r.stop = e->t;
       }
     }
-    if (const auto* c = std::get_if<journal::CommandRecord>(&rec); c && !r.token.empty() &&
-        c->command.value("drag", std::string()) == r.token)
+    // A run's first set comes before its start event: keep every set, pick the run's after.
+    if (const auto* c = std::get_if<journal::CommandRecord>(&rec); c && c->command.contains("drag"))
       r.sets.push_back(*c);
     return true;
   });
+  std::erase_if(r.sets, [&](const journal::CommandRecord& c) { return c.command.value("drag", std::string()) != r.token; });
   return r;
 }
 
@@ -109,9 +110,9 @@ TEST(RenderAnimation, TheMovingPointIsWhereTheRunPutsItAndTheFramesReplayByteExa
   o.pens = o.pips = o.hmds = false;
   o.grid = false;
   const Camera cam = observer_camera(construction_bounds(final_c), Intrinsics::from_vertical_fov(50, 320, 240));
-  // Going out (0.5 s, 1.2 s) and coming back after the turn at 2 pi (2.3 s, 3.0 s).
+  // Going out (0.4 s, 1.1 s: t = 0.65 pi, 1.35 pi) and back after the turn at 2 pi (2.0 s, 3.0 s: 1.75 pi, 0.75 pi).
   std::vector<double> times;
-  for (double dt : {0.5, 1.2, 2.3, 3.0}) times.push_back(run.t0 + dt);
+  for (double dt : {0.4, 1.1, 2.0, 3.0}) times.push_back(run.t0 + dt);
   const auto frames = frames_at(times, run, cam, o);
   const auto again = frames_at(times, run, cam, o);
   for (std::size_t i = 0; i < frames.size(); ++i)
