@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "animation_closed_form.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/replay.h"
 #include "c3d/sim/render/construction_scene.h"
@@ -23,13 +24,6 @@ const std::string kSession = std::string(C3D_SOURCE_DIR) + "/recordings/sessions
 constexpr double kRadius = 0.2;
 const Vec3 kA(0.1, 0.1, 0.1);
 
-/// Back and forth in closed form.
-double folded(double a, double b, double start, double speed, double dt) {
-  const double L = b - a;
-  double d = start - a + speed * dt;
-  d -= 2 * L * std::floor(d / (2 * L));
-  return d <= L ? a + d : b - (d - L);
-}
 
 struct TimedRun {
   double t0 = 0, speed = 0, stop = 0;
@@ -81,7 +75,7 @@ std::vector<Frame> frames_at(const std::vector<double>& times, const TimedRun& r
       if (s.t <= t) last = &s;
     EXPECT_TRUE(last);
     const double v = last->command["t"];
-    EXPECT_NEAR(v, folded(0, 2 * std::numbers::pi, s0, run.speed, last->t - run.t0), 1e-12) << "t " << t;
+    EXPECT_NEAR(v, anim_test::folded(0, 2 * std::numbers::pi, s0, run.speed, last->t - run.t0), 1e-12) << "t " << t;
     Frame f;
     f.p = kRadius * Vec3(std::cos(v), std::sin(v), 0);
     f.m = (kA + f.p) / 2;

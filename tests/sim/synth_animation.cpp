@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "animation_closed_form.h"
 #include "synth_support.h"
 
 namespace {
@@ -73,13 +74,6 @@ std::vector<journal::EventRecord> animation_events(const std::vector<journal::Re
   return out;
 }
 
-/// Back and forth in closed form, independently of AnimationRun.
-double folded(double a, double b, double start, double speed, double dt) {
-  const double L = b - a;
-  double d = start - a + speed * dt;
-  d -= 2 * L * std::floor(d / (2 * L));
-  return d <= L ? a + d : b - (d - L);
-}
 
 TEST(SynthAnimation, BackAndForthAtTwiceTheSpeedStopsOnItsWayBackAndReplays) {
   const Script script = script_of(kCircle + R"(
@@ -110,7 +104,7 @@ TEST(SynthAnimation, BackAndForthAtTwiceTheSpeedStopsOnItsWayBackAndReplays) {
   EXPECT_NEAR(s0, std::numbers::pi / 4, 1e-3);
   int reversals = 0;
   for (std::size_t i = 0; i < sets.size(); ++i) {
-    EXPECT_NEAR(sets[i].command["t"].get<double>(), folded(0, two_pi, s0, speed, sets[i].t - t0), 1e-12);
+    EXPECT_NEAR(sets[i].command["t"].get<double>(), anim_test::folded(0, two_pi, s0, speed, sets[i].t - t0), 1e-12);
     if (i > 1) {
       const double a = sets[i - 2].command["t"], b = sets[i - 1].command["t"], v = sets[i].command["t"];
       reversals += (b - a) * (v - b) < 0;

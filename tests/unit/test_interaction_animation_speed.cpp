@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "animation_closed_form.h"
 #include "c3d/core/interaction/animation.h"
 #include "interaction_test_support.h"
 
@@ -31,14 +32,6 @@ Construction& with_circle(Construction& c) {
   return c;
 }
 
-/// Back and forth written independently of AnimationRun: the distance run,
-/// reflected into [a, b].
-double bounce(double a, double b, double start, double speed, double dt) {
-  const double L = b - a;
-  double d = start - a + speed * dt;
-  d -= 2 * L * std::floor(d / (2 * L));
-  return d <= L ? a + d : b - (d - L);
-}
 
 std::vector<journal::CommandRecord> run_sets(const LayerOutput& o, const std::string& token) {
   std::vector<journal::CommandRecord> out;
@@ -114,7 +107,7 @@ TEST(AnimationSpeed, PositionsFollowTheClosedFormAtTwoSpeedsAndReverseAtTheEnds)
     double highest = -1, lowest = 10;
     for (const auto& s : r->sets) {
       const double v = s.command["t"];
-      EXPECT_NEAR(v, bounce(0, kTwoPi, r->s0, r->speed, s.t - r->t0), 1e-12) << "at t = " << s.t;
+      EXPECT_NEAR(v, anim_test::folded(0, kTwoPi, r->s0, r->speed, s.t - r->t0), 1e-12) << "at t = " << s.t;
       highest = std::max(highest, v);
       lowest = std::min(lowest, v);
     }
@@ -156,11 +149,11 @@ TEST(AnimationSpeed, FasterDuringARunKeepsItsPlaceAndDirectionAndReplaysBitExact
   rig.rest();
   for (int i = 0; i < 600; ++i) rig.pen(rig.away(), false);
   const auto sets = run_sets(rig.log, "anim0:1");
-  const double at_change = bounce(0, kTwoPi, s0, v0, t1 - t0);
+  const double at_change = anim_test::folded(0, kTwoPi, s0, v0, t1 - t0);
   for (const auto& s : sets) {
-    const double want = s.t <= t1 ? bounce(0, kTwoPi, s0, v0, s.t - t0)
+    const double want = s.t <= t1 ? anim_test::folded(0, kTwoPi, s0, v0, s.t - t0)
                                   // on at twice the speed from where it was, going back: unfolded 2 L - value
-                                  : bounce(0, kTwoPi, 0, 2 * v0, s.t - t1 + (2 * kTwoPi - at_change) / (2 * v0));
+                                  : anim_test::folded(0, kTwoPi, 0, 2 * v0, s.t - t1 + (2 * kTwoPi - at_change) / (2 * v0));
     EXPECT_NEAR(s.command["t"].get<double>(), want, 1e-9) << "at t = " << s.t;
   }
   EXPECT_LT(sets.front().t, t1);
