@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "animation_closed_form.h"
 #include "c3d/core/journal/journal_open.h"
 #include "c3d/core/journal/replay.h"
 #include "c3d/sim/render/construction_scene.h"
@@ -23,13 +24,6 @@ const std::string kSession = std::string(C3D_SOURCE_DIR) + "/recordings/sessions
 constexpr double kRadius = 0.2;
 const Vec3 kA(0.1, 0.1, 0.1);
 
-/// Back and forth in closed form.
-double folded(double a, double b, double start, double speed, double dt) {
-  const double L = b - a;
-  double d = start - a + speed * dt;
-  d -= 2 * L * std::floor(d / (2 * L));
-  return d <= L ? a + d : b - (d - L);
-}
 
 struct TimedRun {
   double t0 = 0, speed = 0, stop = 0;
@@ -50,11 +44,12 @@ TimedRun first_run(const journal::JournalReader& reader) {
         r.stop = e->t;
       }
     }
-    if (const auto* c = std::get_if<journal::CommandRecord>(&rec); c && !r.token.empty() &&
-        c->command.value("drag", std::string()) == r.token)
+    // A run's first set comes before its start event: keep every set, pick the run's after.
+    if (const auto* c = std::get_if<journal::CommandRecord>(&rec); c && c->command.contains("drag"))
       r.sets.push_back(*c);
     return true;
   });
+  std::erase_if(r.sets, [&](const journal::CommandRecord& c) { return c.command.value("drag", std::string()) != r.token; });
   return r;
 }
 
@@ -80,7 +75,7 @@ std::vector<Frame> frames_at(const std::vector<double>& times, const TimedRun& r
       if (s.t <= t) last = &s;
     EXPECT_TRUE(last);
     const double v = last->command["t"];
-    EXPECT_NEAR(v, folded(0, 2 * std::numbers::pi, s0, run.speed, last->t - run.t0), 1e-12) << "t " << t;
+    EXPECT_NEAR(v, anim_test::folded(0, 2 * std::numbers::pi, s0, run.speed, last->t - run.t0), 1e-12) << "t " << t;
     Frame f;
     f.p = kRadius * Vec3(std::cos(v), std::sin(v), 0);
     f.m = (kA + f.p) / 2;
@@ -109,9 +104,9 @@ TEST(RenderAnimation, TheMovingPointIsWhereTheRunPutsItAndTheFramesReplayByteExa
   o.pens = o.pips = o.hmds = false;
   o.grid = false;
   const Camera cam = observer_camera(construction_bounds(final_c), Intrinsics::from_vertical_fov(50, 320, 240));
-  // Going out (0.5 s, 1.2 s) and coming back after the turn at 2 pi (2.3 s, 3.0 s).
+  // Going out (0.4 s, 1.1 s: t = 0.65 pi, 1.35 pi) and back after the turn at 2 pi (2.0 s, 3.0 s: 1.75 pi, 0.75 pi).
   std::vector<double> times;
-  for (double dt : {0.5, 1.2, 2.3, 3.0}) times.push_back(run.t0 + dt);
+  for (double dt : {0.4, 1.1, 2.0, 3.0}) times.push_back(run.t0 + dt);
   const auto frames = frames_at(times, run, cam, o);
   const auto again = frames_at(times, run, cam, o);
   for (std::size_t i = 0; i < frames.size(); ++i)
