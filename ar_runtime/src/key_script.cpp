@@ -9,7 +9,7 @@
 #include "c3d/ar_runtime/ar_error.h"
 #include "c3d/ar_runtime/desktop_keys.h"
 #include "c3d/ar_runtime/key_source.h"
-#include "number_text.h"
+#include "c3d/core/number_text.h"
 
 namespace c3d::ar {
 namespace {

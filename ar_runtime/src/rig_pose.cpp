@@ -160,13 +160,6 @@ std::optional<std::pair<Eigen::Isometry3d, double>> refined_prior(const Correspo
 
 }  // namespace
 
-double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
-                        const CameraModel& camera, const Eigen::Isometry3d& camera_from_rig) {
-  const Correspondences c = match(tags, detections, camera, -std::numeric_limits<double>::infinity());
-  if (c.corners.object.empty()) return std::numeric_limits<double>::infinity();
-  return rms_of(c, camera, camera_from_rig);
-}
-
 std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
                                          const std::vector<TagDetection>& detections,
                                          const CameraModel& camera, const RigPoseOptions& options,

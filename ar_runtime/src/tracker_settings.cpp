@@ -5,7 +5,7 @@
 #include <type_traits>
 
 #include "c3d/ar_runtime/ar_error.h"
-#include "number_text.h"
+#include "c3d/core/number_text.h"
 
 namespace c3d::ar {
 namespace {

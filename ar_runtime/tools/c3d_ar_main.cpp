@@ -6,25 +6,13 @@
 //   c3d-ar retrack OLD.sqlite -o NEW.sqlite [--rig FILE] [--calib FILE] [--current-tracker] [--static-camera|--moving-camera] [--filter|--no-filter]
 //   c3d-ar print-rig RIG.json -o SHEET.svg [--page a4|letter]
 // Exit codes: 0 fine, 1 an error (a message naming the file), 2 a usage error.
-#include <CLI/CLI.hpp>
-
-#include <filesystem>
-#include <iostream>
-
 #include "ar_commands.h"
+#include "c3d/core/tools/subcommand_runner.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"c3d-ar: camera, AprilTag tracking and the AR overlay over the same core"};
-  app.require_subcommand(1);
-  c3d::ar::tools::add_calibrate_command(app);
-  c3d::ar::tools::add_run_command(app);
-  c3d::ar::tools::add_synth_video_command(app);
-  c3d::ar::tools::add_retrack_command(app);
-  c3d::ar::tools::add_print_rig_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return c3d::ar::tools::exit_code();
+  using namespace c3d::ar::tools;
+  return c3d::tools::run_subcommands(app, argc, argv,
+                                     {add_calibrate_command, add_run_command, add_synth_video_command,
+                                      add_retrack_command, add_print_rig_command});
 }

@@ -12,8 +12,6 @@
 namespace c3d::ar::tools {
 namespace {
 
-int g_exit = 0;
-
 struct CalibrateArgs {
   std::vector<std::string> inputs;
   std::string output;
@@ -76,10 +74,7 @@ int run_calibrate(const CalibrateArgs& a) {
 
 }  // namespace
 
-int exit_code() { return g_exit; }
-void set_exit_code(int code) { g_exit = code; }
-
-void add_calibrate_command(CLI::App& app) {
+Runner add_calibrate_command(CLI::App& app) {
   auto args = std::make_shared<CalibrateArgs>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate a camera from chessboard (or tag board) images (OpenCV)");
   cmd->add_option("images", args->inputs, "Chessboard or tag board images (or folders of them)")->required();
@@ -92,7 +87,7 @@ void add_calibrate_command(CLI::App& app) {
   rig->excludes(square, board);
   cmd->add_option("--min-tags", args->min_tags, "With --rig: a view counts with at least this many board tags (default 4)")
       ->needs(rig);
-  cmd->callback([args] { set_exit_code(run_calibrate(*args)); });
+  return [args] { return run_calibrate(*args); };
 }
 
 }  // namespace c3d::ar::tools

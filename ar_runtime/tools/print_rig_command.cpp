@@ -25,13 +25,13 @@ int print_rig(const PrintRigArgs& a) {
 
 }  // namespace
 
-void add_print_rig_command(CLI::App& app) {
+Runner add_print_rig_command(CLI::App& app) {
   auto a = std::make_shared<PrintRigArgs>();
   CLI::App* cmd = app.add_subcommand("print-rig", "Printable tags of a rig at true scale (SVG pages in mm)");
   cmd->add_option("rig", a->rig, "Rig file (JSON, docs/ar.md)")->required();
   cmd->add_option("-o,--out", a->out, "SHEET.svg (several pages: SHEET-1.svg, SHEET-2.svg, ...)")->required();
   cmd->add_option("--page", a->page, "a4 (default) or letter")->check(CLI::IsMember({"a4", "letter"}));
-  cmd->callback([a] { set_exit_code(print_rig(*a)); });
+  return [a] { return print_rig(*a); };
 }
 
 }  // namespace c3d::ar::tools

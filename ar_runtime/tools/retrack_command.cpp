@@ -36,7 +36,7 @@ int retrack(const RetrackArgs& a) {
 
 }  // namespace
 
-void add_retrack_command(CLI::App& app) {
+Runner add_retrack_command(CLI::App& app) {
   auto a = std::make_shared<RetrackArgs>();
   CLI::App* cmd = app.add_subcommand("retrack", "Re-run an AR session's journaled detections with the current tracker");
   cmd->add_option("journal", a->old_journal, "The old session (a journal written by c3d-ar run)")->required();
@@ -53,7 +53,7 @@ void add_retrack_command(CLI::App& app) {
   cmd->add_option("--key-file", a->key_file,
                   "Sign the new journal with the class key in this file (the old one must be signed with it)")
       ->check(CLI::ExistingFile);
-  cmd->callback([a] { set_exit_code(retrack(*a)); });
+  return [a] { return retrack(*a); };
 }
 
 }  // namespace c3d::ar::tools

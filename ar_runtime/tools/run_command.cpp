@@ -99,7 +99,7 @@ int run(const RunArgs& a) {
 
 }  // namespace
 
-void add_run_command(CLI::App& app) {
+Runner add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Track a camera, a video or images (or the keyboard) into a session");
   auto* cam = cmd->add_option("--camera", a->camera, "Camera device index (OpenCV VideoCapture)");
@@ -137,14 +137,13 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--no-latency", a->no_latency, "Do not journal per-frame latency (byte-identical journals of a file)");
   cmd->add_flag("--static-camera", a->static_camera, "The camera stands still (on the table)");
   cmd->add_flag("--no-filter", a->no_filter, "No One Euro smoothing");
-  cmd->callback([a] {
+  return [a] {
     if (a->camera < 0 && a->camera_url.empty() && a->video.empty() && a->images.empty() && !a->desktop) {
       std::cerr << "c3d-ar run: one of --camera, --camera-url, --video, --images or --desktop is needed\n";
-      set_exit_code(2);
-      return;
+      return 2;
     }
-    set_exit_code(run(*a));
-  });
+    return run(*a);
+  };
 }
 
 }  // namespace c3d::ar::tools

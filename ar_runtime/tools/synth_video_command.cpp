@@ -68,7 +68,7 @@ int run(const SynthArgs& a) {
 
 }  // namespace
 
-void add_synth_video_command(CLI::App& app) {
+Runner add_synth_video_command(CLI::App& app) {
   auto a = std::make_shared<SynthArgs>();
   CLI::App* cmd = app.add_subcommand("synth-video", "Film a session's devices as tags: a synthetic camera video");
   cmd->add_option("session", a->session, "A session (.sqlite or .jsonl) with samples")->required();
@@ -80,7 +80,7 @@ void add_synth_video_command(CLI::App& app) {
   cmd->add_option("--target", a->target, "Point the fixed camera looks at")->expected(3);
   cmd->add_option("--follow", a->follow, "Ride on this device (HMD convention), e.g. hmd0");
   cmd->add_flag("--painter", a->painter, "Draw by homography instead of the OSMesa renderer");
-  cmd->callback([a] { set_exit_code(run(*a)); });
+  return [a] { return run(*a); };
 }
 
 }  // namespace c3d::ar::tools

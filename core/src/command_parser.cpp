@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "c3d/core/errors.h"
+#include "c3d/core/number_text.h"
 
 namespace c3d {
 
@@ -14,12 +14,8 @@ namespace {
   throw CommandError("field '" + f.name + "': " + what);
 }
 
-std::string format_number(double d) {
-  std::ostringstream s;
-  s.precision(17);
-  s << d;
-  return s.str();
-}
+/// Seventeen digits: the bound of an out-of-range message reads back exactly.
+std::string format_number(double d) { return number_text(d, 17); }
 
 double parse_finite(const FieldSpec& f, const nlohmann::json& j, const char* what) {
   if (!j.is_number()) fail(f, std::string("expected ") + what + ", got " + json_type_name(j));

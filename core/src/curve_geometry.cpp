@@ -5,22 +5,22 @@
 
 #include "c3d/core/errors.h"
 #include "canonical.h"
+#include "geometry/gauss_legendre.h"
 
 namespace c3d {
 
 namespace {
 
-// 10-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr double kNodes[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                              0.8650633666889845, 0.9739065285171717};
-constexpr double kWeights[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                0.1494513491505806, 0.0666713443086881};
+using detail::kGaussLegendreHalf;
+using detail::kGaussLegendreNodes;
+using detail::kGaussLegendreWeights;
 
 double gauss_speed(const CurveGeometry& c, double a, double b) {
   const double m = 0.5 * (a + b), h = 0.5 * (b - a);
   double s = 0;
-  for (int i = 0; i < 5; ++i)
-    s += kWeights[i] * (c.jet(m - h * kNodes[i]).d1.norm() + c.jet(m + h * kNodes[i]).d1.norm());
+  for (int i = 0; i < kGaussLegendreHalf; ++i)
+    s += kGaussLegendreWeights[i] *
+         (c.jet(m - h * kGaussLegendreNodes[i]).d1.norm() + c.jet(m + h * kGaussLegendreNodes[i]).d1.norm());
   return s * h;
 }
 

@@ -14,16 +14,20 @@
 
 #include "c3d/core/errors.h"
 #include "canonical.h"
+#include "geometry/gauss_legendre.h"
 #include "geometry/occt_convert.h"
 #include "geometry/occt_guard.h"
 
 namespace c3d {
 
 namespace {
-constexpr double kNodes[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                              0.8650633666889845, 0.9739065285171717};
-constexpr double kWeights[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                0.1494513491505806, 0.0666713443086881};
+
+/// The Gauss-Legendre rule's node k of 2 * kGaussLegendreHalf (negative ones first) and its weight.
+double gauss_node(int k) {
+  constexpr int h = detail::kGaussLegendreHalf;
+  return k < h ? -detail::kGaussLegendreNodes[k] : detail::kGaussLegendreNodes[k - h];
+}
+double gauss_weight(int k) { return detail::kGaussLegendreWeights[k % detail::kGaussLegendreHalf]; }
 
 double wrap(double x, double a, double b) {
   const double p = b - a;
@@ -35,10 +39,11 @@ double patch_area(const SurfaceGeometry& s, double u0, double u1, double v0, dou
   const double mu = 0.5 * (u0 + u1), hu = 0.5 * (u1 - u0);
   const double mv = 0.5 * (v0 + v1), hv = 0.5 * (v1 - v0);
   double sum = 0;
-  for (int i = 0; i < 10; ++i) {
-    const double xi = (i < 5 ? -kNodes[i] : kNodes[i - 5]), wi = kWeights[i % 5];
-    for (int j = 0; j < 10; ++j) {
-      const double xj = (j < 5 ? -kNodes[j] : kNodes[j - 5]), wj = kWeights[j % 5];
+  constexpr int n = 2 * detail::kGaussLegendreHalf;
+  for (int i = 0; i < n; ++i) {
+    const double xi = gauss_node(i), wi = gauss_weight(i);
+    for (int j = 0; j < n; ++j) {
+      const double xj = gauss_node(j), wj = gauss_weight(j);
       const SurfaceJet jt = s.jet(mu + hu * xi, mv + hv * xj);
       sum += wi * wj * jt.du.cross(jt.dv).norm();
     }

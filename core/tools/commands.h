@@ -1,13 +1,9 @@
 #pragma once
 // The subcommands of the `c3d` executable. Each adds itself to the app and
 // returns the function that runs it (its exit code).
-#include <functional>
-
-#include <CLI/CLI.hpp>
+#include "c3d/core/tools/subcommand_runner.h"
 
 namespace c3d::tools {
-
-using Runner = std::function<int()>;
 
 Runner add_eval_command(CLI::App& app);
 Runner add_export_command(CLI::App& app);

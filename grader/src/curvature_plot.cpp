@@ -6,6 +6,7 @@
 
 #include "c3d/core/curve_differential_geometry.h"
 #include "c3d/core/errors.h"
+#include "c3d/core/number_text.h"
 #include "c3d/grader/html_report.h"
 #include "html_text.h"
 
@@ -19,11 +20,7 @@ std::string fmt(double v) {
   return b;
 }
 
-std::string label(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string label(double v) { return number_text(v, 3); }
 
 }  // namespace
 

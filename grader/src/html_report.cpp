@@ -9,6 +9,7 @@
 #include "integrity_html.h"
 #include "picture.h"
 #include "process_section.h"
+#include "session_video.h"
 
 namespace c3d::grader {
 
@@ -44,6 +45,20 @@ bool is_curvature_task(const Task& t) {
 }
 
 std::string command_text(const nlohmann::ordered_json& c) { return c.is_null() ? "" : c.dump(); }
+
+/// The session's video on its student's page (DIR/NAME.mp4), or why there is none.
+std::string session_video_html(const std::string& session, const VideoPlan& plan, const VideoStyle& style,
+                               const std::string& dir, const std::string& name) {
+  std::string error;
+  if (!render_session_video(session, plan, style, (fs::path(dir) / (name + ".mp4")).string(), error))
+    return "<p>No video: " + html_escape(error) + "</p>\n";
+  std::ostringstream v;
+  v << "<figure><video src=\"" << name << ".mp4\" controls muted playsinline preload=\"metadata\" width=\""
+    << style.width << "\" height=\"" << style.height << "\"></video><figcaption>the session from an observer's view ("
+    << short_number(plan.seconds()) << " s"
+    << (plan.rate > 1 ? ", " + short_number(plan.rate) + " times as fast" : std::string()) << ")</figcaption></figure>\n";
+  return v.str();
+}
 
 }  // namespace
 
@@ -86,6 +101,7 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
   write_text(fs::path(dir) / "index.html", index.str());
 
   // One page per student.
+  const std::vector<std::optional<VideoPlan>> videos = plan_report_videos(results, options);
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     const std::string name = page_name(r.student, i);
@@ -109,6 +125,7 @@ void write_html_report(const std::string& dir, const PreparedExercise& prep, con
         << "</td><td>" << html_escape(t.note) << "</td></tr>\n";
     }
     p << "</table>\n" << process_section_html(r.process);
+    if (videos[i]) p << session_video_html(r.path, *videos[i], options.video_style, dir, name);
     for (std::size_t k = 0; k < r.tasks.size() && r.graded; ++k) {
       const TaskResult& t = r.tasks[k];
       const Task& task = ex.tasks[k];

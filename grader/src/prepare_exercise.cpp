@@ -1,7 +1,7 @@
 #include <algorithm>
 
 #include "c3d/grader/grading.h"
-#include "seeded_random.h"
+#include "c3d/core/seeded_random.h"
 
 namespace c3d::grader {
 

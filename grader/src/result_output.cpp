@@ -1,3 +1,4 @@
+#include "c3d/core/number_text.h"
 #include "c3d/grader/result_output.h"
 
 #include <cmath>
@@ -39,9 +40,7 @@ std::size_t count_status(const std::vector<SessionResult>& results, TaskStatus s
 
 std::string short_number(double v) {
   if (!std::isfinite(v)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
+  return number_text(v, 3);
 }
 
 nlohmann::ordered_json task_to_json(const TaskResult& t) {

@@ -82,6 +82,51 @@ struct Candidate {
   std::optional<DragFailure> drag_failure;
 };
 
+/// Whether a candidate holds in every trial and along every drag.
+bool holds_all(const Candidate& c, int trials) { return c.trials_held == trials && c.drag_held == c.drag_states; }
+
+/// The candidate a task is judged by: the first matching one that holds
+/// everywhere, else the matching one that holds most often, else the closest.
+const Candidate& judged_candidate(const std::vector<Candidate>& cands, int trials) {
+  const Candidate* judged = nullptr;
+  for (const auto& c : cands)
+    if (c.given.matches && holds_all(c, trials)) return c;
+  for (const auto& c : cands)
+    if (c.given.matches && (!judged || c.trials_held + c.drag_held > judged->trials_held + judged->drag_held))
+      judged = &c;
+  if (judged) return *judged;
+  for (const auto& c : cands)
+    if (!judged || c.given.score < judged->given.score) judged = &c;
+  return *judged;
+}
+
+/// The object the student most likely meant when none matches: the first
+/// candidate (closest first, at most kMaxDiagnosed) whose value is a known
+/// confusion, with the confusion's note; nullptr when none is.
+std::pair<const Candidate*, std::string> known_confusion(const Exercise& ex, const Task& task,
+                                                         const std::vector<Candidate>& cands) {
+  std::vector<const Candidate*> order;
+  for (const auto& c : cands) order.push_back(&c);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Candidate* a, const Candidate* b) { return a->given.score < b->given.score; });
+  for (std::size_t k = 0; k < order.size() && k < kMaxDiagnosed; ++k) {
+    if (!order[k]->value) continue;
+    std::string note = task.has_expect() ? diagnose_confusion(ex, task, *order[k]->value)
+                                         : diagnose_fields_confusion(task, *order[k]->value);
+    if (!note.empty()) return {order[k], std::move(note)};
+  }
+  return {nullptr, ""};
+}
+
+/// The note of a wrong object that is no known confusion: how it is off.
+std::string mismatch_note(const Candidate& c) {
+  std::ostringstream note;
+  note.precision(4);
+  if (!c.given.mismatch.empty()) note << c.given.mismatch;
+  else note << "none of the known confusions; its " << c.given.worst_field << " is off by " << c.given.error;
+  return note.str();
+}
+
 std::string positions_note(const Exercise& ex) {
   std::string s;
   for (std::size_t i = 0; i < ex.vary.size(); ++i) {
@@ -89,6 +134,21 @@ std::string positions_note(const Exercise& ex) {
     s += ex.vary[i].id;
   }
   return s.empty() ? "the given objects" : s;
+}
+
+/// Why an object that matches where it stands is static: a trial or a drag
+/// state in which it does not.
+std::string static_note(const Exercise& ex, const Candidate& c, int trials) {
+  std::ostringstream note;
+  if (c.trials_held < trials) {
+    note << "placed, not constructed: it matches in the given position but not when " << positions_note(ex)
+         << (ex.vary.size() == 1 ? " moves" : " move") << " (held " << c.trials_held << " of " << trials << " trials)";
+  } else {
+    note << "right only at the end: it did not match at " << (c.drag_states - c.drag_held) << " of " << c.drag_states
+         << " states along the drag of " << c.drag_failure->moved << " (first at t = " << c.drag_failure->t
+         << " s, command " << c.drag_failure->seq << ")";
+  }
+  return note.str();
 }
 
 class SessionGrader {
@@ -368,6 +428,9 @@ class SessionGrader {
     return n;
   }
 
+  /// A task's result from its candidates: correct when one matches in the
+  /// given position, in every trial and along every drag; static when one
+  /// matches only where it stands; else wrong, with the likeliest confusion.
   TaskResult judge(std::size_t index, const std::vector<Candidate>& cands) {
     const Task& task = ex_.tasks[index];
     TaskResult t;
@@ -379,74 +442,41 @@ class SessionGrader {
       t.note = "no " + std::string(kind_name(task.kind)) + " among the student's objects";
       return t;
     }
-    const Candidate* judged = nullptr;
-    auto holds_all = [&](const Candidate& c) { return c.trials_held == t.trials && c.drag_held == c.drag_states; };
-    for (const auto& c : cands)
-      if (c.given.matches && holds_all(c)) { judged = &c; break; }
-    if (!judged)
-      for (const auto& c : cands)
-        if (c.given.matches && (!judged || c.trials_held + c.drag_held > judged->trials_held + judged->drag_held)) judged = &c;
-    if (!judged)
-      for (const auto& c : cands)
-        if (!judged || c.given.score < judged->given.score) judged = &c;
-    t.object_id = judged->id;
-    if (auto it = made_by_.find(judged->id); it != made_by_.end()) t.command = it->second;
-    t.error = judged->given.error;
-    t.field = judged->given.worst_field;
-    t.trials_held = judged->given.matches ? judged->trials_held : 0;
-    t.drag_states = judged->drag_states;
-    t.drag_held = judged->drag_held;
-    t.drag_failure = judged->drag_failure;
-    if (judged->given.matches && holds_all(*judged)) {
+    const Candidate& judged = judged_candidate(cands, t.trials);
+    describe_candidate(t, judged);
+    t.trials_held = judged.given.matches ? judged.trials_held : 0;
+    t.drag_states = judged.drag_states;
+    t.drag_held = judged.drag_held;
+    t.drag_failure = judged.drag_failure;
+    if (judged.given.matches && holds_all(judged, t.trials)) {
       t.status = TaskStatus::Correct;
       t.earned = task.points;
-    } else if (judged->given.matches) {
+    } else if (judged.given.matches) {
       t.status = TaskStatus::Static;
-      std::ostringstream note;
-      if (judged->trials_held < t.trials) {
-        note << "placed, not constructed: it matches in the given position but not when " << positions_note(ex_)
-             << (ex_.vary.size() == 1 ? " moves" : " move") << " (held " << judged->trials_held << " of " << t.trials << " trials)";
-      } else {
-        note << "right only at the end: it did not match at " << (judged->drag_states - judged->drag_held) << " of "
-             << judged->drag_states << " states along the drag of " << judged->drag_failure->moved
-             << " (first at t = " << judged->drag_failure->t << " s, command " << judged->drag_failure->seq << ")";
-      }
-      t.note = note.str();
+      t.note = static_note(ex_, judged, t.trials);
     } else {
       t.status = TaskStatus::Wrong;
-      // The object the student most likely meant: the first (closest first)
-      // that is a known confusion, else the closest.
-      std::vector<const Candidate*> order;
-      for (const auto& c : cands) order.push_back(&c);
-      std::stable_sort(order.begin(), order.end(), [](const Candidate* a, const Candidate* b) { return a->given.score < b->given.score; });
-      for (std::size_t k = 0; k < order.size() && k < kMaxDiagnosed; ++k) {
-        if (!order[k]->value) continue;
-        std::string note = task.has_expect() ? diagnose_confusion(ex_, task, *order[k]->value)
-                                             : diagnose_fields_confusion(task, *order[k]->value);
-        if (!note.empty()) {
-          judged = order[k];
-          t.note = std::move(note);
-          break;
-        }
-      }
-      t.object_id = judged->id;
-      t.command = nullptr;
-      if (auto it = made_by_.find(judged->id); it != made_by_.end()) t.command = it->second;
-      t.error = judged->given.error;
-      t.field = judged->given.worst_field;
-      if (!t.note.empty()) {
-      } else if (!judged->value) {
-        t.note = "the closest object is undefined: " + judged->reason;
+      auto [meant, note] = known_confusion(ex_, task, cands);
+      describe_candidate(t, meant ? *meant : judged);
+      if (meant) {
+        t.note = std::move(note);
+      } else if (!judged.value) {
+        t.note = "the closest object is undefined: " + judged.reason;
         t.error = 0;
       } else {
-        std::ostringstream note;
-        note.precision(4);
-        if (!judged->given.mismatch.empty()) note << judged->given.mismatch;
-        else note << "none of the known confusions; its " << judged->given.worst_field << " is off by " << judged->given.error;
-        t.note = note.str();
+        t.note = mismatch_note(judged);
       }
     }
     return t;
+  }
+
+  /// The object a result is about: its id, the command that made it, its error.
+  void describe_candidate(TaskResult& t, const Candidate& c) const {
+    t.object_id = c.id;
+    t.command = nullptr;
+    if (auto it = made_by_.find(c.id); it != made_by_.end()) t.command = it->second;
+    t.error = c.given.error;
+    t.field = c.given.worst_field;
   }
 
   const PreparedExercise& prep_;

@@ -13,17 +13,11 @@
 #include <regex>
 #include <string>
 
-#include "c3d/core/construction.h"
-#include "c3d/core/interaction/sample_replay.h"
 #include "c3d/core/journal/journal_open.h"
-#include "c3d/core/journal/replay.h"
 #include "c3d/sim/render/contact_sheet.h"
-#include "c3d/sim/render/construction_scene.h"
 #include "c3d/sim/render/frame_schedule.h"
-#include "c3d/sim/render/renderer.h"
-#include "c3d/sim/render/session_player.h"
+#include "c3d/sim/render/session_render.h"
 #include "c3d/sim/render/video_writer.h"
-#include "c3d/sim/render/view_presets.h"
 #include "sim_commands.h"
 
 namespace c3d::sim::tools {
@@ -49,25 +43,6 @@ struct ReplayRenderOptions {
   bool comb = false, no_devices = false, no_hud = false, no_grid = false, no_labels = false, null_backend = false, quiet = false;
   std::string curvature = "none";
 };
-
-/// "hmd0" -> {hmd, 0}; "stereo" = "stereo0"; "observer", "orbit".
-struct ViewChoice {
-  enum class Type { Hmd, Stereo, Pip, Observer } type;
-  int64_t user = 0;
-};
-
-std::optional<ViewChoice> parse_view(const std::string& s) {
-  std::smatch m;
-  static const std::regex re("^(hmd|stereo|pip)([0-9]{0,3})$");
-  if (s == "observer") return ViewChoice{ViewChoice::Type::Observer};
-  if (std::regex_match(s, m, re)) {
-    const int64_t user = m[2].length() ? std::stoll(m[2]) : 0;
-    const auto type = m[1] == "hmd" ? ViewChoice::Type::Hmd
-                      : m[1] == "pip" ? ViewChoice::Type::Pip : ViewChoice::Type::Stereo;
-    return ViewChoice{type, user};
-  }
-  return std::nullopt;
-}
 
 bool parse_size(const std::string& s, int& w, int& h) {
   std::smatch m;
@@ -110,28 +85,54 @@ int fail(const std::string& message, int code = 1) {
   return code;
 }
 
+/// The time of --snapshot T (nullopt: "end"), or an error message.
+std::optional<double> snapshot_time(const std::string& text, std::string& error) {
+  if (text == "end") return std::nullopt;
+  double t = 0;
+  std::size_t used = 0;
+  try {
+    t = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(t))
+    error = "--snapshot needs a time in seconds or 'end' (got '" + text + "')";
+  return t;
+}
+
 int run(const ReplayRenderOptions& opt) {
-  const auto view = parse_view(opt.view);
+  SessionRenderOptions ro;
+  const auto view = parse_session_view(opt.view);
   if (!view) return fail("--view must be hmdN, stereoN, pipN or observer (got '" + opt.view + "')", 2);
-  int width = 0, height = 0;
-  if (!parse_size(opt.size, width, height))
+  ro.view = *view;
+  if (!parse_size(opt.size, ro.width, ro.height))
     return fail("--size must be WxH with 16 to 8192 pixels a side (got '" + opt.size + "')", 2);
   if (opt.msaa < 1 || opt.msaa > 16) return fail("--msaa must be 1 to 16", 2);
-  UiSource ui;
-  if (opt.ui == "auto") ui = UiSource::Auto;
-  else if (opt.ui == "layer") ui = UiSource::Layer;
-  else if (opt.ui == "events") ui = UiSource::Events;
+  if (opt.ui == "auto") ro.ui = UiSource::Auto;
+  else if (opt.ui == "layer") ro.ui = UiSource::Layer;
+  else if (opt.ui == "events") ro.ui = UiSource::Events;
   else return fail("--ui must be auto, layer or events", 2);
-  SurfaceColoring coloring;
-  if (opt.curvature == "none") coloring = SurfaceColoring::Plain;
-  else if (opt.curvature == "gaussian") coloring = SurfaceColoring::Gaussian;
-  else if (opt.curvature == "mean") coloring = SurfaceColoring::Mean;
+  if (opt.curvature == "none") ro.surface_coloring = SurfaceColoring::Plain;
+  else if (opt.curvature == "gaussian") ro.surface_coloring = SurfaceColoring::Gaussian;
+  else if (opt.curvature == "mean") ro.surface_coloring = SurfaceColoring::Mean;
   else return fail("--curvature must be none, gaussian or mean", 2);
   if (!std::isfinite(opt.eye_distance) || opt.eye_distance < 0 || opt.eye_distance > 1)
     return fail("--eye-distance must be 0 to 1 metre", 2);
   if (!(opt.fov > 1 && opt.fov < 179)) return fail("--fov must be 1 to 179 degrees", 2);
   if (!(opt.surface_opacity > 0 && opt.surface_opacity <= 1)) return fail("--surface-opacity must be above 0 and at most 1", 2);
   const bool want_frames = opt.frames || (opt.video.empty() && opt.contact_sheet.empty() && !opt.snapshot);
+  ro.fov_degrees = opt.fov;
+  ro.eye_distance = opt.eye_distance;
+  ro.orbit_degrees_per_second = opt.orbit_speed;
+  ro.hud = !opt.no_hud;
+  ro.backend = opt.null_backend ? Backend::Null : Backend::OSMesa;
+  ro.renderer.msaa_samples = opt.msaa;
+  ro.verify = opt.verify;
+  ro.curvature_comb = opt.comb;
+  ro.grid = !opt.no_grid;
+  ro.labels = !opt.no_labels;
+  ro.devices = !opt.no_devices;
+  ro.surface_opacity = static_cast<float>(opt.surface_opacity);
 
   std::unique_ptr<journal::JournalReader> reader;
   try {
@@ -143,35 +144,8 @@ int run(const ReplayRenderOptions& opt) {
 
   try {
     fs::create_directories(opt.out_dir);
-    // The final construction frames the observer and sizes points and tubes,
-    // the same for every frame (a pre-pass over the commands only; over the
-    // samples through the interaction layer when there are no commands).
-    const interaction::InteractionOptions recorded = interaction::recorded_interaction_options(reader->header());
-    Construction final_construction;
-    const SessionOverview first_look = overview_of(*reader);
-    if (first_look.commands == 0 && first_look.samples > 0) {
-      interaction::SampleReplayOptions derive;
-      derive.interaction = recorded;
-      derive.interaction.record_hashes = false;
-      interaction::replay_samples(*reader, final_construction, derive);
-    } else {
-      journal::replay(*reader, final_construction);
-    }
-    const BBox bounds = construction_bounds(final_construction);
-    DisplayOptions display = display_options_for(bounds);
-    display.curvature_comb = opt.comb;
-    display.surface_coloring = coloring;
-    display.grid = !opt.no_grid;
-    display.labels = !opt.no_labels;
-    display.pens = display.pips = display.hmds = !opt.no_devices;
-    display.surface_opacity = static_cast<float>(opt.surface_opacity);
-
-    PlayerOptions po;
-    po.ui = ui;
-    po.verify = opt.verify;
-    po.interaction = recorded;
-    SessionPlayer player(*reader, po);
-    const SessionOverview& ov = player.overview();
+    SessionRenderer session(*reader, ro);
+    const SessionOverview& ov = session.overview();
 
     FrameSchedule schedule;
     schedule.fps = opt.fps;
@@ -180,18 +154,10 @@ int run(const ReplayRenderOptions& opt) {
     schedule.to = opt.to.value_or(ov.end);
     std::vector<double> times;
     if (opt.snapshot) {
-      double t = ov.end;
-      if (*opt.snapshot != "end") {
-        std::size_t used = 0;
-        try {
-          t = std::stod(*opt.snapshot, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != opt.snapshot->size() || !std::isfinite(t))
-          return fail("--snapshot needs a time in seconds or 'end' (got '" + *opt.snapshot + "')", 2);
-      }
-      times = {t};
+      std::string error;
+      const std::optional<double> t = snapshot_time(*opt.snapshot, error);
+      if (!error.empty()) return fail(error, 2);
+      times = {t.value_or(ov.end)};
     } else {
       try {
         times = schedule.times();
@@ -200,16 +166,9 @@ int run(const ReplayRenderOptions& opt) {
       }
     }
 
-    auto renderer = make_renderer(opt.null_backend ? Backend::Null : Backend::OSMesa,
-                                  RendererOptions{.msaa_samples = opt.msaa});
-    ConstructionSceneBuilder builder;
-    const int eye_width = view->type == ViewChoice::Type::Stereo ? width / 2 : width;
-    const Intrinsics intrinsics = Intrinsics::from_vertical_fov(opt.fov, eye_width, height);
-    bool told_fallback = false;
-
     std::unique_ptr<VideoWriter> video;
     if (!opt.video.empty() && !opt.snapshot) {
-      video = std::make_unique<VideoWriter>(opt.video, opt.fps / 1.0, width, height);
+      video = std::make_unique<VideoWriter>(opt.video, opt.fps / 1.0, ro.width, ro.height);
       if (!video->warning().empty()) std::cerr << "c3d-sim replay: warning: " << opt.video << ": " << video->warning() << "\n";
     }
     const std::vector<std::size_t> sheet_frames = contact_sheet_frames(times.size());
@@ -219,36 +178,12 @@ int run(const ReplayRenderOptions& opt) {
     Progress progress(times.size(), !opt.quiet);
     for (std::size_t k = 0; k < times.size(); ++k) {
       const double t = times[k];
-      const journal::ReplayResult& r = player.advance_to(t);
-      if (r.divergence) return fail(opt.session + ": " + r.divergence->describe());
-      const bool hmd_view = view->type == ViewChoice::Type::Hmd || view->type == ViewChoice::Type::Stereo;
-      const auto hmd = hmd_view ? player.hmd_pose(view->user) : std::nullopt;
-      std::optional<interaction::Pose> pip;
-      if (view->type == ViewChoice::Type::Pip)
-        for (const auto& u : player.user_views())
-          if (u.user == view->user) pip = u.pip;
-      const std::optional<int64_t> viewer =
-          hmd || pip ? std::optional<int64_t>(view->user) : std::nullopt;
-      Scene scene = builder.build(player.construction(), player.display_state(viewer, display));
-      View v;
-      if (pip) {
-        v = View::single(pip_camera(*pip, Intrinsics::from_vertical_fov(opt.fov, width, height)));
-      } else if (hmd && view->type == ViewChoice::Type::Stereo) {
-        v = hmd_stereo_view(*hmd, intrinsics, opt.eye_distance);
-      } else if (hmd) {
-        v = View::single(hmd_camera(*hmd, intrinsics));
-      } else {
-        if (view->type != ViewChoice::Type::Observer && !told_fallback) {
-          std::cerr << "c3d-sim replay: note: no samples of " << (hmd_view ? "hmd" : "pip") << view->user
-                    << " yet; showing the observer's view until there are\n";
-          told_fallback = true;
-        }
-        const Camera cam = observer_camera(bounds, Intrinsics::from_vertical_fov(opt.fov, width, height), t,
-                                           opt.orbit_speed);
-        v = View::single(cam);
-      }
-      if (!opt.no_hud) add_status_overlay(scene, player.user_views(), t, v.width, v.height);
-      const Image frame = renderer->render(scene, v);
+      const bool told_fallback = session.showed_observer_instead();
+      const Image frame = session.render(t);
+      if (!told_fallback && session.showed_observer_instead())
+        std::cerr << "c3d-sim replay: note: no samples of "
+                  << (view->type == SessionView::Type::Pip ? "pip" : "hmd") << view->user
+                  << " yet; showing the observer's view until there are\n";
       if (opt.snapshot) {
         char name[64];
         if (*opt.snapshot == "end") std::snprintf(name, sizeof name, "snapshot_end.png");
@@ -267,11 +202,13 @@ int run(const ReplayRenderOptions& opt) {
     progress.finish();
     if (video) video->close();
     if (!opt.contact_sheet.empty() && !sheet.empty()) write_png(make_contact_sheet(sheet), opt.contact_sheet);
-    for (const auto& w : player.warnings()) std::cerr << opt.session << ": warning: " << w << "\n";
+    for (const auto& w : session.warnings()) std::cerr << opt.session << ": warning: " << w << "\n";
     if (!opt.quiet)
       std::cerr << "c3d-sim replay: " << times.size() << " frame" << (times.size() == 1 ? "" : "s") << " of "
-                << opt.session << " (" << (player.ui_source() == UiSource::Layer ? "UI from the samples" : "UI from the events")
+                << opt.session << " (" << (session.ui_source() == UiSource::Layer ? "UI from the samples" : "UI from the events")
                 << ")\n";
+  } catch (const ReplayDiverged& e) {
+    return fail(opt.session + ": " + e.what());
   } catch (const Error& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

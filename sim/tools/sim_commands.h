@@ -1,13 +1,11 @@
 #pragma once
 // The subcommands of the `c3d-sim` executable. Each adds itself to the app and
 // returns the function that runs it (its exit code).
-#include <functional>
-
-#include <CLI/CLI.hpp>
+#include "c3d/core/tools/subcommand_runner.h"
 
 namespace c3d::sim::tools {
 
-using Runner = std::function<int()>;
+using c3d::tools::Runner;
 
 Runner add_synth_command(CLI::App& app);   // c3d-sim synth SCRIPT.jsonl -o SESSION.sqlite
 Runner add_replay_command(CLI::App& app);  // c3d-sim replay SESSION -o DIR

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "c3d/ar_runtime/one_euro_filter.h"
+#include "c3d/core/seeded_random.h"
 
 namespace c3d::ar {
 namespace {
@@ -22,12 +22,11 @@ TEST(ArOneEuro, FirstValuePassesAndConstantStaysConstant) {
 }
 
 TEST(ArOneEuro, ReducesJitterAtRest) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.001);
+  c3d::SeededRandom rng(7);
   OneEuroFilter f({1.0, 0.0, 1.0});
   double raw = 0, filtered = 0;
   for (int i = 0; i < 300; ++i) {
-    const double x = noise(rng);
+    const double x = 0.001 * rng.normal();
     const double y = f.filter(x, i / 30.0);
     if (i >= 30) {
       raw += x * x;

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include <Eigen/Cholesky>
 
@@ -13,6 +12,7 @@
 #include "c3d/ar_runtime/motion_model_filter.h"
 #include "c3d/ar_runtime/pose_information.h"
 #include "c3d/ar_runtime/rig_pose.h"
+#include "c3d/core/seeded_random.h"
 
 namespace c3d::ar {
 namespace {
@@ -75,8 +75,7 @@ TEST(ArMotionFilter, ConstantVelocityIsFollowedWithoutLag) {
 /// measurements of a path, after the first second.
 std::pair<double, double> noisy_errors(const std::function<Eigen::Vector3d(double)>& path, double sigma_xy, double sigma_z,
                                        const MotionModelParams& params = {}, unsigned seed = 11) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0, 1);
+  c3d::SeededRandom rng(seed);
   Matrix6d C = diagonal_covariance(sigma_xy, 1e-3);
   C(2, 2) = sigma_z * sigma_z;
   MotionModelFilter f(params);
@@ -85,7 +84,8 @@ std::pair<double, double> noisy_errors(const std::function<Eigen::Vector3d(doubl
   for (int i = 0; i < 300; ++i) {
     const double t = i / 30.0;
     const Eigen::Vector3d truth = path(t);
-    const Eigen::Vector3d measured = truth + Eigen::Vector3d(sigma_xy * n(rng), sigma_xy * n(rng), sigma_z * n(rng));
+    const double dx = sigma_xy * rng.normal(), dy = sigma_xy * rng.normal(), dz = sigma_z * rng.normal();
+    const Eigen::Vector3d measured = truth + Eigen::Vector3d(dx, dy, dz);
     const Eigen::Isometry3d out = f.filter(at(measured), C, t);
     if (t < 1.0) continue;
     raw += (measured - truth).squaredNorm();
@@ -177,8 +177,7 @@ TEST(ArPoseInformation, InverseCovarianceMatchesMonteCarloFits) {
   const auto truth = scene.projected();
   const auto W = corner_information(truth);
   const double sigma2 = 0.5;  // pixels^3: a 0.1 px corner on 50 px edges
-  std::mt19937 rng(5);
-  std::normal_distribution<double> n(0, 1);
+  c3d::SeededRandom rng(5);
   Matrix6d sum = Matrix6d::Zero();
   double chi2 = 0;
   int dof = 0;
@@ -191,7 +190,7 @@ TEST(ArPoseInformation, InverseCovarianceMatchesMonteCarloFits) {
       Eigen::Matrix2d Wc;
       Wc << W[c](0, 0), W[c](0, 1), W[c](1, 0), W[c](1, 1);
       const Eigen::Matrix2d L = Eigen::LLT<Eigen::Matrix2d>(sigma2 * Wc.inverse()).matrixL();
-      const Eigen::Vector2d e = L * Eigen::Vector2d(n(rng), n(rng));
+      const Eigen::Vector2d e = L * Eigen::Vector2d(rng.normal(), rng.normal());
       d.corners[c] = truth[c] + cv::Point2d(e.x(), e.y());
     }
     d.center = 0.25 * (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);

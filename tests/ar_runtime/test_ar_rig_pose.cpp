@@ -2,12 +2,12 @@
 // off or covered), the pen and the PIP in the world frame.
 #include <cstdio>
 #include <limits>
-#include <random>
 
 #include "ar_test_support.h"
 #include "c3d/ar_runtime/rig_pose.h"
 #include "c3d/ar_runtime/rig_tracker.h"
 #include "c3d/ar_runtime/tag_detector.h"
+#include "c3d/core/seeded_random.h"
 
 namespace c3d::ar {
 namespace {
@@ -151,9 +151,9 @@ TEST(ArRigPose, UntrustedDetectionsNeverThrowAndGiveOnlyFinitePoses) {
   const auto real = v.detector.detect(
       test::paint_rig(v.scene, v.cam, camera_looking_at({0.0, -0.38, 0.33}, {0.0, -0.03, 0}),
                       {{"pen0", pose({-0.12, 0.05, 0.06}, 25)}, {"pip0", pose({0.1, -0.14, 0.03}, -15)}}));
-  std::mt19937 rng(11);
-  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  c3d::SeededRandom rng(11);
+  auto uniform = [&](double a, double b) { return rng.uniform(a, b); };
+  auto pick = [&](int n) { return static_cast<int>(rng.below(static_cast<std::size_t>(n))); };
   int poses = 0;
   for (int frame = 0; frame < 1500; ++frame) {
     std::vector<TagDetection> ds;

@@ -1,12 +1,12 @@
 // The weighted pose refinement behind every rig pose: corner information from
 // edge lengths (closed forms), convergence on exact correspondences, and
 // under the noise model it assumes a smaller error than uniform weights.
-#include <random>
 
 #include <opencv2/calib3d.hpp>
 
 #include "ar_test_support.h"
 #include "c3d/ar_runtime/weighted_pose_refinement.h"
+#include "c3d/core/seeded_random.h"
 
 namespace c3d::ar {
 namespace {
@@ -78,8 +78,7 @@ TEST(ArWeightedRefinement, UnderEdgeLengthNoiseWeightingBeatsUniformWeights) {
   // small tag face on barely fixes its tilt; uniform weights let the
   // grazing tag's wandering corners decide it, often tens of degrees off.)
   TwoTags t;
-  std::mt19937 rng(7);
-  std::normal_distribution<double> gauss(0, 1);
+  c3d::SeededRandom rng(7);
   const cv::Point3d tip(0.11, 0, 0);
   auto tip_in_camera = [&](const cv::Mat& r, const cv::Mat& p) {
     cv::Mat R;
@@ -99,7 +98,7 @@ TEST(ArWeightedRefinement, UnderEdgeLengthNoiseWeightingBeatsUniformWeights) {
       cv::Vec2d vals;
       cv::eigen(exact.information[i], vals, vecs);
       const double scale = 0.4 * std::sqrt(40.0);  // 0.4 px on a 40-px edge
-      const cv::Vec2d a(scale * gauss(rng) / std::sqrt(vals[0]), scale * gauss(rng) / std::sqrt(vals[1]));
+      const cv::Vec2d a(scale * rng.normal() / std::sqrt(vals[0]), scale * rng.normal() / std::sqrt(vals[1]));
       seen[i] += cv::Point2d(a[0] * vecs(0, 0) + a[1] * vecs(1, 0), a[0] * vecs(0, 1) + a[1] * vecs(1, 1));
     }
     for (const bool weighted : {true, false}) {

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "c3d/core/seeded_random.h"
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size);
 
 namespace {
@@ -26,16 +28,7 @@ std::string read(const std::filesystem::path& p) {
   return s.str();
 }
 
-struct Rng {
-  uint64_t x;
-  uint64_t next() {
-    uint64_t z = (x += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return n ? static_cast<std::size_t>(next() % n) : 0; }
-};
+using Rng = c3d::SeededRandom;
 
 std::string mutate(const std::string& in, const std::vector<std::string>& corpus, Rng& rng) {
   std::string s = in;
@@ -111,7 +104,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (const auto& c : corpus) run(c);
-  Rng rng{seed};
+  Rng rng(seed);
   for (long i = 0; i < mutations; ++i) run(mutate(corpus[rng.below(corpus.size())], corpus, rng));
   std::printf("%zu corpus inputs and %ld mutations: no crash\n", corpus.size(), mutations);
   return 0;

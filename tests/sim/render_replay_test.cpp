@@ -1,7 +1,9 @@
 // Replaying sessions for display: the time-to-frame mapping, the c3d-sim
 // replay command (frames, snapshot, determinism across processes, headless,
-// errors), the session player's UI state (highlight and preview in the
-// frames where the layer shows them), one frame of every recorded session.
+// errors), the session renderer behind it (the same frames, the observer for
+// a device without samples, divergence), the session player's UI state
+// (highlight and preview in the frames where the layer shows them), one frame
+// of every recorded session.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -18,6 +20,7 @@
 #include "c3d/sim/render/frame_schedule.h"
 #include "c3d/sim/render/renderer.h"
 #include "c3d/sim/render/session_player.h"
+#include "c3d/sim/render/session_render.h"
 #include "c3d/sim/render/view_presets.h"
 
 namespace c3d::sim::render {
@@ -151,6 +154,95 @@ TEST(RenderReplay, BadOptionsAndFilesExitNonZero) {
   std::ofstream(garbage) << "this is not a session\n";
   EXPECT_EQ(run_sim(garbage.string() + " -o " + dir.string()), 1);
   EXPECT_EQ(png_count(dir), 0u);
+}
+
+TEST(RenderReplay, SessionViewsAreParsedByName) {
+  using Type = SessionView::Type;
+  EXPECT_EQ(parse_session_view("observer")->type, Type::Observer);
+  EXPECT_EQ(parse_session_view("hmd")->type, Type::Hmd);
+  EXPECT_EQ(parse_session_view("hmd")->user, 0);
+  EXPECT_EQ(parse_session_view("stereo12")->type, Type::Stereo);
+  EXPECT_EQ(parse_session_view("stereo12")->user, 12);
+  EXPECT_EQ(parse_session_view("pip3")->type, Type::Pip);
+  EXPECT_EQ(parse_session_view("pip3")->user, 3);
+  for (const char* bad : {"side", "hmd1234", "HMD0", "observer1", "pip-1", ""})
+    EXPECT_FALSE(parse_session_view(bad).has_value()) << bad;
+}
+
+TEST(RenderReplay, SessionRendererGivesTheFramesOfTheReplayCommand) {
+  const fs::path dir = fresh_dir("session_renderer");
+  ASSERT_EQ(run_sim(kHelixSession + " -o " + dir.string() + " --view hmd0 --snapshot 25 --size 160x90 -q"), 0);
+  auto reader = journal::open_journal_reader(kHelixSession);
+  SessionRenderOptions o;
+  o.view = *parse_session_view("hmd0");
+  o.width = 160;
+  o.height = 90;
+  SessionRenderer session(*reader, o);
+  EXPECT_EQ(session.ui_source(), UiSource::Layer);
+  const Image frame = session.render(25);
+  EXPECT_EQ(frame.width, 160);
+  EXPECT_EQ(frame.height, 90);
+  write_png(frame, (dir / "library.png").string());
+  EXPECT_EQ(bytes_of(dir / "library.png"), bytes_of(dir / "snapshot_25.000.png"));
+  EXPECT_FALSE(session.showed_observer_instead());
+  EXPECT_THROW(session.render(1), Error);  // time never goes back
+}
+
+TEST(RenderReplay, SessionRendererShowsTheObserverForADeviceWithoutSamples) {
+  auto reader = journal::open_journal_reader(kHelixSession);
+  SessionRenderOptions o;
+  o.width = 96;
+  o.height = 64;
+  o.renderer.msaa_samples = 1;
+  SessionRenderer observer(*reader, o);
+  o.view = *parse_session_view("pip7");  // no user 7 in the session
+  SessionRenderer pip7(*reader, o);
+  o.view = *parse_session_view("stereo0");
+  SessionRenderer stereo(*reader, o);
+  for (double t : {0.0, 10.0, 30.0}) {
+    const Image a = observer.render(t), b = pip7.render(t), c = stereo.render(t);
+    EXPECT_EQ(a.pixels, b.pixels) << t;
+    EXPECT_EQ(c.width, 96) << t;  // both eyes in the frame's width
+    EXPECT_NE(a.pixels, c.pixels) << t;
+  }
+  EXPECT_FALSE(observer.showed_observer_instead());
+  EXPECT_TRUE(pip7.showed_observer_instead());
+}
+
+TEST(RenderReplay, SessionRendererStopsAtTheFirstRecordThatDiverges) {
+  const fs::path dir = fresh_dir("session_renderer_diverged");
+  const fs::path edited = dir / "edited.jsonl";
+  {
+    // The elementary session with its first recorded hash changed.
+    std::ifstream in(kElementary);
+    std::ofstream out(edited);
+    std::string line;
+    bool changed = false;
+    while (std::getline(in, line)) {
+      const auto at = line.find("\"hash\":\"");
+      if (!changed && at != std::string::npos) {
+        const std::size_t digit = at + 8;
+        line[digit] = line[digit] == '0' ? '1' : '0';
+        changed = true;
+      }
+      out << line << "\n";
+    }
+    ASSERT_TRUE(changed);
+  }
+  auto reader = journal::open_journal_reader(edited.string());
+  SessionRenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.backend = Backend::Null;
+  o.verify = true;
+  SessionRenderer session(*reader, o);
+  try {
+    session.render(session.overview().end);
+    FAIL() << "the edited hash was not noticed";
+  } catch (const ReplayDiverged& e) {
+    EXPECT_EQ(e.divergence().reason, journal::Divergence::Reason::HashMismatch);
+    EXPECT_NE(std::string(e.what()).find("replay diverged at record"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RenderReplay, PlayerReachesTheSameConstructionAsCoreReplay) {

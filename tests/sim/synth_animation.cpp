@@ -35,12 +35,7 @@ TEST(SynthAnimation, RunOnceOfAGluedPointAndOfTheAngleSliderReplayExactly) {
   std::size_t runs = 0;
   for (const auto& c : commands) runs += c.command.value("drag", std::string()).starts_with("anim");
   EXPECT_GT(runs, 2 * 400u);  // two runs of 4 s at 120 Hz
-  const LayerReplay replay = replay_samples(journal.records);
-  ASSERT_EQ(command_text(replay.commands), command_text(commands_of(journal.records)));
-  const auto expected = evaluate(script);
-  const auto difference = compare_constructions(*expected, *replay.construction, r.ids);
-  EXPECT_FALSE(difference) << *difference;
-  EXPECT_EQ(replay.construction->undo_position(), expected->undo_position());
+  ASSERT_NO_FATAL_FAILURE(expect_samples_replay_to_the_script(script, journal.records, r));
 }
 
 TEST(SynthAnimation, AnEndThePipCannotRunToIsRefused) {

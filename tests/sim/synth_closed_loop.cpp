@@ -355,13 +355,7 @@ TEST(SynthClosedLoop, EditingCommandsUndoRedoDeleteAndSlidersReplayExactly) {
   MemoryJournal journal;
   const SynthResult r = synthesize(script, {}, journal);
   EXPECT_TRUE(r.exact) << (r.notes.empty() ? "" : r.notes.front());
-  const LayerReplay replay = replay_samples(journal.records);
-  ASSERT_EQ(command_text(replay.commands), command_text(commands_of(journal.records)));
-  const auto expected = evaluate(script);
-  const auto difference = compare_constructions(*expected, *replay.construction, r.ids);
-  EXPECT_FALSE(difference) << *difference;
-  // Undo positions agree too: the same number of steps to take back.
-  EXPECT_EQ(replay.construction->undo_position(), expected->undo_position());
+  ASSERT_NO_FATAL_FAILURE(expect_samples_replay_to_the_script(script, journal.records, r));
 }
 
 TEST(SynthClosedLoop, WithNoiseTheConstructionIsWithinTheNoise) {

@@ -1,17 +1,15 @@
-// The synthesizer's motion and randomness (internal headers of sim/src/synth):
-// the minimum-jerk profile against its closed form, the orientations of head,
-// pen and panel, and the seeded generator's determinism and distribution.
+// The synthesizer's motion: the minimum-jerk profile against its closed form
+// and the orientations of head, pen and panel.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "../../sim/src/synth/motion.h"
-#include "../../sim/src/synth/random.h"
+#include "c3d/sim/synth/motion.h"
 
 namespace {
 
 using namespace c3d;
-using namespace c3d::sim::synth::detail;
+using namespace c3d::sim::synth;
 
 TEST(SynthMotion, MinimumJerkMatchesItsClosedForm) {
   const Vec3 a(0.1, -0.2, 0.3), b(0.5, 0.4, -0.1);
@@ -52,30 +50,6 @@ TEST(SynthMotion, HeadPenAndPanelFaceWhereTheyShould) {
   const Vec3 z = (eye - pip).normalized();
   const Vec3 x = (Vec3::UnitX() - Vec3::UnitX().dot(z) * z).normalized();
   EXPECT_LT(((panel * Vec3::UnitX()) - x).norm(), 1e-12);
-}
-
-TEST(SynthRandom, SameSeedSameStreamAndAStandardNormal) {
-  Random a(42), b(42), c(43);
-  for (int i = 0; i < 100; ++i) {
-    const uint64_t x = a.next();
-    EXPECT_EQ(x, b.next());
-    EXPECT_NE(x, c.next());
-  }
-  Random r(7);
-  double sum = 0, sum2 = 0, lo = 1, hi = 0;
-  const int n = 200000;
-  for (int i = 0; i < n; ++i) {
-    const double z = r.normal();
-    sum += z;
-    sum2 += z * z;
-    const double u = r.uniform();
-    lo = std::min(lo, u);
-    hi = std::max(hi, u);
-  }
-  EXPECT_NEAR(sum / n, 0, 0.01);
-  EXPECT_NEAR(sum2 / n, 1, 0.01);
-  EXPECT_GE(lo, 0.0);
-  EXPECT_LT(hi, 1.0);
 }
 
 }  // namespace

@@ -67,6 +67,20 @@ inline std::string command_text(const std::vector<journal::CommandRecord>& cs) {
   return s;
 }
 
+/// Replaying a session's samples through a fresh layer gives its recorded
+/// commands and the script's construction (ids renamed by `result`), at the
+/// same undo position (the same number of steps to take back). Call it with
+/// ASSERT_NO_FATAL_FAILURE.
+inline void expect_samples_replay_to_the_script(const Script& script, const std::vector<journal::Record>& records,
+                                                const SynthResult& result) {
+  const LayerReplay replay = replay_samples(records);
+  ASSERT_EQ(command_text(replay.commands), command_text(commands_of(records)));
+  const auto expected = evaluate(script);
+  const auto difference = compare_constructions(*expected, *replay.construction, result.ids);
+  EXPECT_FALSE(difference) << *difference;
+  EXPECT_EQ(replay.construction->undo_position(), expected->undo_position());
+}
+
 inline std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

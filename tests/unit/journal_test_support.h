@@ -22,6 +22,7 @@
 #include "c3d/core/journal/journal_store.h"
 #include "c3d/core/journal/records.h"
 #include "c3d/core/journal/sqlite_journal.h"
+#include "c3d/core/seeded_random.h"
 #include "journal/sample_stream_codec.h"
 
 namespace c3d::journal_test {
@@ -60,22 +61,7 @@ inline void write_file(const std::string& path, const std::string& bytes) {
   f << bytes;
 }
 
-/// A small deterministic generator (SplitMix64).
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : x_(seed) {}
-  uint64_t next() {
-    uint64_t z = (x_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  uint64_t x_;
-};
+using Rng = c3d::SeededRandom;
 
 /// The records of a journal, in memory.
 struct SessionData {

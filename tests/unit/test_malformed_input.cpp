@@ -3,11 +3,11 @@
 // reports "SCENE:LINE: message" on stderr with exit code 1 (2 for usage errors).
 #include <gtest/gtest.h>
 
-#include <random>
 #include <string>
 #include <vector>
 
 #include "c3d/core/errors.h"
+#include "c3d/core/seeded_random.h"
 #include "test_helpers.h"
 
 namespace c3d {
@@ -252,10 +252,10 @@ TEST(MalformedInput, VeryLongLineIsRejected) {
 }
 
 TEST(MalformedInput, BinaryGarbageIsRejected) {
-  std::mt19937 random(20240611);
+  c3d::SeededRandom random(20240611);
   std::string garbage(4096, '\0');
   for (char& ch : garbage) {
-    ch = static_cast<char>(random() & 0xFF);
+    ch = static_cast<char>(random.next() & 0xFF);
     if (ch == '\n') ch = '\x01';
   }
   garbage[0] = '\0';

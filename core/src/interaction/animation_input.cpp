@@ -125,8 +125,8 @@ void InteractionLayer::Impl::press_animate(LayerOutput& out, double t, UserState
         {"to", a.run.to},
         {"token", a.token}});
   set_status(out, t, u,
-             "animating " + a.id + ": " + a.field + " from " + detail::format_number(a.run.from) + " to " +
-                 detail::format_number(a.run.to) + ", " + detail::format_number(a.run.speed) + " per s" +
+             "animating " + a.id + ": " + a.field + " from " + number_text(a.run.from) + " to " +
+                 number_text(a.run.to) + ", " + number_text(a.run.speed) + " per s" +
                  (mode == AnimationMode::Bounce ? ", back and forth" : ", once"),
              false);
   // The first set: the start value at the press's own time.

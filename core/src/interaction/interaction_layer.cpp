@@ -1,11 +1,11 @@
 #include "c3d/core/interaction/interaction_layer.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "c3d/core/errors.h"
 #include "c3d/core/interaction/user_colors.h"
+#include "c3d/core/number_text.h"
 #include "c3d/core/scene_writer.h"
 #include "c3d/core/state_hash.h"
 #include "interaction/layer_impl.h"
@@ -13,12 +13,6 @@
 namespace c3d::interaction {
 
 namespace detail {
-
-std::string format_number(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, r.ptr);
-}
 
 ordered_json vec_json(const Vec3& v) { return ordered_json::array({v.x(), v.y(), v.z()}); }
 
@@ -186,7 +180,7 @@ std::string InteractionLayer::Impl::describe_created(const CommandOutcome& o) co
   std::string s = "created " + o.id + " (" + v->definition.op->name + ")";
   if (!v->evaluation.defined()) return s + ": undefined, " + v->evaluation.reason;
   if (const auto* sc = std::get_if<ScalarValue>(&*v->evaluation.value))
-    s += " = " + detail::format_number(sc->value);
+    s += " = " + number_text(sc->value);
   return s;
 }
 
@@ -199,8 +193,8 @@ InteractionLayer::~InteractionLayer() = default;
 LayerOutput InteractionLayer::feed(const journal::Sample& s) {
   Impl& m = *impl_;
   if (!(s.t >= m.last_t))
-    throw Error("sample of '" + s.device + "' at t = " + detail::format_number(s.t) +
-                " comes before t = " + detail::format_number(m.last_t) +
+    throw Error("sample of '" + s.device + "' at t = " + number_text(s.t) +
+                " comes before t = " + number_text(m.last_t) +
                 ": samples must be in time order");
   LayerOutput out;
   const auto name = parse_device_name(s.device);

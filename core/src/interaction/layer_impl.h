@@ -13,6 +13,7 @@
 #include "c3d/core/interaction/animation.h"
 #include "c3d/core/interaction/input_mapping.h"
 #include "c3d/core/interaction/interaction_layer.h"
+#include "c3d/core/number_text.h"
 
 namespace c3d::interaction::detail {
 
@@ -73,8 +74,6 @@ struct UserState {
   int64_t checks = 0;       // self-checks asked
 };
 
-/// A number for the status line: shortest round-trip form, at most 6 significant digits.
-std::string format_number(double v);
 ordered_json vec_json(const Vec3& v);
 
 }  // namespace c3d::interaction::detail

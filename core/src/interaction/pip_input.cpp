@@ -135,7 +135,7 @@ void InteractionLayer::Impl::update_preview(LayerOutput& out, double t, UserStat
   for (const auto& id : u.selection) add(id);
   key += '#';
   for (std::size_t r : u.row_ends) add(std::to_string(r));
-  for (const auto& [k, v] : u.slider_values) add(detail::format_number(v));
+  for (const auto& [k, v] : u.slider_values) add(number_text(v));
   add(std::to_string(c.undo_position()));
   add(std::to_string(c.size()));
   add(std::to_string(issued));
@@ -254,10 +254,10 @@ void InteractionLayer::Impl::slider_to(LayerOutput& out, double t, UserState& u,
       cmd[s.field] = static_cast<int64_t>(std::llround(value));
     else cmd[s.field] = value;
     if (apply(out, t, u, std::move(cmd)))
-      set_status(out, t, u, id + ": " + s.field + " = " + detail::format_number(value), false);
+      set_status(out, t, u, id + ": " + s.field + " = " + number_text(value), false);
     return;
   }
-  set_status(out, t, u, s.field + " = " + detail::format_number(value) + " for new objects", false);
+  set_status(out, t, u, s.field + " = " + number_text(value) + " for new objects", false);
 }
 
 void InteractionLayer::Impl::press_system(LayerOutput& out, double t, UserState& u,

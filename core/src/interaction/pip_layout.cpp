@@ -1,10 +1,10 @@
 #include "c3d/core/interaction/pip_layout.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "c3d/core/interaction/input_mapping.h"
+#include "c3d/core/number_text.h"
 
 namespace c3d::interaction {
 
@@ -60,12 +60,6 @@ constexpr SystemInfo kSystem[kSystemButtonCount] = {
      "with a hint (only in exercises that allow checks; they may limit how many)."},
 };
 
-std::string number_text(double v) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, r.ptr);
-}
-
 std::string label_of(const std::string& op, const std::optional<std::string>& choice) {
   std::string s = op;
   std::replace(s.begin(), s.end(), '_', ' ');
@@ -74,8 +68,6 @@ std::string label_of(const std::string& op, const std::optional<std::string>& ch
 }
 
 }  // namespace
-
-std::string_view system_button_name(SystemButton b) { return kSystem[static_cast<int>(b)].name; }
 
 int64_t SliderSpec::step_of(double v) const {
   const double s = std::round(v * denominator / numerator);

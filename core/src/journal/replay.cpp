@@ -1,24 +1,17 @@
 #include "c3d/core/journal/replay.h"
 
 #include <algorithm>
-#include <charconv>
 #include <limits>
 #include <sstream>
 
 #include "c3d/core/construction_snapshot.h"
 #include "c3d/core/errors.h"
+#include "c3d/core/number_text.h"
 #include "c3d/core/state_hash.h"
 
 namespace c3d::journal {
 
 namespace {
-
-/// Shortest text that reads back as the same double ("1.25").
-std::string shortest(double d) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, d);
-  return std::string(buf, r.ptr);
-}
 
 /// The single record at `index`, or nullopt.
 std::optional<Record> record_at(const JournalReader& reader, std::size_t index) {
@@ -48,7 +41,7 @@ SessionClock as_fast_as_possible() {
 
 std::string Divergence::describe() const {
   std::ostringstream s;
-  s << "replay diverged at record " << record_index << " (seq " << seq << ", t " << shortest(t)
+  s << "replay diverged at record " << record_index << " (seq " << seq << ", t " << round_trip_text(t)
     << "): ";
   switch (reason) {
     case Reason::HashMismatch: s << "expected hash " << expected << ", got " << actual; break;

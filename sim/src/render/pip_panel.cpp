@@ -1,9 +1,9 @@
 #include "pip_panel.h"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "c3d/core/interaction/user_colors.h"
+#include "c3d/core/number_text.h"
 
 namespace c3d::sim::render::detail {
 
@@ -79,11 +79,7 @@ std::vector<std::string> wrap(FontRasterizer& font, const std::string& text, flo
   return out;
 }
 
-std::string format_value(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string format_value(double v) { return number_text(v, 3); }
 
 }  // namespace
 

@@ -1,9 +1,9 @@
-#include "synth/motion.h"
+#include "c3d/sim/synth/motion.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace c3d::sim::synth::detail {
+namespace c3d::sim::synth {
 
 Vec3 minimum_jerk(const Vec3& a, const Vec3& b, double tau) {
   tau = std::clamp(tau, 0.0, 1.0);
@@ -63,4 +63,4 @@ Eigen::Quaterniond panel_facing(const Vec3& center, const Vec3& eye) {
   return from_axes(x, z.cross(x), z);
 }
 
-}  // namespace c3d::sim::synth::detail
+}  // namespace c3d::sim::synth

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "c3d/core/interaction/desktop_rig.h"
-#include "synth/motion.h"
+#include "c3d/sim/synth/motion.h"
 
 namespace c3d::sim::synth::detail {
 
@@ -22,8 +22,11 @@ constexpr double kGazeLag = 0.25;
 constexpr double kAbovePanel = 0.06, kOnPanel = 0.006;
 /// The journal commits every this many ticks.
 constexpr int64_t kFlushTicks = 240;
+/// The synthesizer's stream of SeededRandom (the bundled recordings were
+/// synthesized with it: changing it changes every synthesized session).
+constexpr uint64_t kSynthStream = 0x6a09e667f3bcc909ULL;
 
-Eigen::Quaterniond small_rotation(Random& r, double sigma_degrees) {
+Eigen::Quaterniond small_rotation(SeededRandom& r, double sigma_degrees) {
   const double s = sigma_degrees * M_PI / 180.0;
   const Vec3 w(r.normal() * s, r.normal() * s, r.normal() * s);
   const double angle = w.norm();
@@ -39,9 +42,9 @@ Performer::Performer(InteractionLayer& layer, const SynthOptions& options,
       opt_(options),
       out_(out),
       bodies_(std::move(bodies)),
-      motion_(Random(options.seed).fork(1)),
-      jitter_(Random(options.seed).fork(2)),
-      drops_(Random(options.seed).fork(3)) {
+      motion_(SeededRandom(options.seed, kSynthStream).fork(1)),
+      jitter_(SeededRandom(options.seed, kSynthStream).fork(2)),
+      drops_(SeededRandom(options.seed, kSynthStream).fork(3)) {
   if (opt_.desktop) opt_.rate = kKeyRate;
   latency_ticks_ = static_cast<int64_t>(std::llround(opt_.noise.latency * opt_.rate));
   for (Body& b : bodies_) b.gaze = b.tip;

@@ -16,7 +16,7 @@
 #include "c3d/core/interaction/interaction_layer.h"
 #include "c3d/core/journal/journal_store.h"
 #include "c3d/sim/synth/synthesize.h"
-#include "synth/random.h"
+#include "c3d/core/seeded_random.h"
 
 namespace c3d::sim::synth::detail {
 
@@ -71,7 +71,7 @@ class Performer {
   double time() const;
   SynthResult& result() { return result_; }
   interaction::InteractionLayer& layer() { return layer_; }
-  Random& motion() { return motion_; }
+  SeededRandom& motion() { return motion_; }
 
   /// Ends the session: a last rest and the final flush.
   void finish();
@@ -95,7 +95,7 @@ class Performer {
   std::vector<Body> bodies_;
   int64_t tick_ = 0;
   int64_t latency_ticks_ = 0;
-  Random motion_, jitter_, drops_;
+  SeededRandom motion_, jitter_, drops_;
   SynthResult result_;
   int64_t unflushed_ = 0;
   std::map<int64_t, bool> desktop_started_;

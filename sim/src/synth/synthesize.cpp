@@ -10,7 +10,7 @@
 #include "c3d/core/journal/session_jsonl.h"
 #include "c3d/core/journal/sqlite_journal.h"
 #include "c3d/core/state_hash.h"
-#include "synth/motion.h"
+#include "c3d/sim/synth/motion.h"
 #include "synth/performer.h"
 #include "synth/pointing.h"
 #include "synth/student.h"
@@ -82,7 +82,7 @@ std::vector<Body> place_users(const BBox& box, int users, double distance) {
     b.head = Vec3(x, box.min.y() - distance, c.z() + 0.4);
     b.hand = b.head + Vec3(0.22, 0.15, -0.35);
     const Vec3 pip(x - 0.28, box.min.y() - 0.4 + (0.75 - distance), b.head.z() - 0.4);
-    b.pip = {pip, detail::panel_facing(pip, b.head)};
+    b.pip = {pip, panel_facing(pip, b.head)};
     b.tip = b.hand + Vec3(0.0, 0.2, 0.05);
     b.gaze = b.tip;
     bodies.push_back(b);

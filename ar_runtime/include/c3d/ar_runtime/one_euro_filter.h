@@ -46,7 +46,6 @@ class PoseFilter {
       : position_params_(position), rotation_params_(rotation) {}
   Eigen::Isometry3d filter(const Eigen::Isometry3d& pose, double t);
   void reset() { last_.reset(); }
-  bool primed() const { return last_.has_value(); }
 
  private:
   OneEuroParams position_params_, rotation_params_;

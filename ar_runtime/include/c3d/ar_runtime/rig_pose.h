@@ -68,8 +68,4 @@ std::optional<RigPose> estimate_rig_pose(const std::vector<RigTag>& tags,
                                          const CameraModel& camera, const RigPoseOptions& options = {},
                                          const std::optional<Eigen::Isometry3d>& prior = std::nullopt);
 
-/// RMS reprojection error (pixels) of the tags' corners at a pose.
-double reprojection_rms(const std::vector<RigTag>& tags, const std::vector<TagDetection>& detections,
-                        const CameraModel& camera, const Eigen::Isometry3d& camera_from_rig);
-
 }  // namespace c3d::ar

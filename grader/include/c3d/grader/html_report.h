@@ -13,6 +13,7 @@
 #include "c3d/core/construction.h"
 #include "c3d/grader/copy_detection.h"
 #include "c3d/grader/grading.h"
+#include "c3d/grader/session_video_style.h"
 
 namespace c3d::grader {
 
@@ -25,6 +26,14 @@ struct ReportOptions {
   /// The task's object in its pictures ("#rrggbb"): a colour nothing else is
   /// drawn in, so that it can be found (and counted) in the picture.
   std::string highlight_color = "#ff00ff";
+  /// The session's video beside the pictures (H.264, rendered at report
+  /// time; docs/grader.md "Videos"): On, Off, or Auto, on when the report has
+  /// pictures and all its videos together cost at most video_budget_pixels
+  /// rendered pixels (frames * width * height).
+  enum class Videos : uint8_t { Auto, On, Off };
+  Videos videos = Videos::Auto;
+  VideoStyle video_style;
+  double video_budget_pixels = kCheapVideoPixels;
 };
 
 /// Writes the report; `finals` as grade_batch gives them. Throws c3d::Error

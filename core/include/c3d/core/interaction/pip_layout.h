@@ -87,7 +87,6 @@ enum class SystemButton : uint8_t {
   Check,        // self-check: ask the grader about the construction (exercises that allow it)
 };
 inline constexpr int kSystemButtonCount = 15;
-std::string_view system_button_name(SystemButton b);  // "point", "frenet", ...
 
 /// A slider of the Transform menu: it sets the field of its name of a
 /// selected object that has one (`set`, live while dragged), and gives the

@@ -1,5 +1,5 @@
 #pragma once
-// Internal: human-like motion. Reaching movements follow the minimum-jerk
+// The synthesizer's human-like motion. Reaching movements follow the minimum-jerk
 // profile (Flash & Hogan 1985): s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5, which
 // starts and ends at rest; their durations grow with the square root of the
 // distance (a Fitts-like law). The head turns towards a smoothed copy of the
@@ -8,7 +8,7 @@
 
 #include "c3d/core/vec.h"
 
-namespace c3d::sim::synth::detail {
+namespace c3d::sim::synth {
 
 /// Position on the minimum-jerk path from a to b at fraction tau of its duration.
 Vec3 minimum_jerk(const Vec3& a, const Vec3& b, double tau);
@@ -27,4 +27,4 @@ Eigen::Quaterniond pen_orientation(const Vec3& hand, const Vec3& tip);
 /// world +x as possible.
 Eigen::Quaterniond panel_facing(const Vec3& center, const Vec3& eye);
 
-}  // namespace c3d::sim::synth::detail
+}  // namespace c3d::sim::synth
