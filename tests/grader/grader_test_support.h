@@ -121,4 +121,16 @@ inline RunResult run(const std::string& command) {
   return r;
 }
 
+/// Headless Chromium's DOM of `page` with `probe` (HTML: a script that
+/// writes what it finds into the DOM) inserted before </body>; the probed
+/// copy is written beside the page, so that its relative links resolve.
+inline RunResult chromium_dom_with_probe(const fs::path& page, const std::string& probe, int virtual_ms) {
+  std::string html = read_text(page);
+  html.insert(html.rfind("</body>"), probe);
+  const fs::path probed = page.parent_path() / ("probe-" + page.filename().string());
+  write_text(probed, html);
+  return run("timeout 120 chromium --headless --no-sandbox --disable-gpu --allow-file-access-from-files "
+             "--virtual-time-budget=" + std::to_string(virtual_ms) + " --dump-dom 'file://" + probed.string() + "'");
+}
+
 }  // namespace c3d::grader::test

@@ -74,18 +74,12 @@ TEST_F(HtmlReport, ChromiumLoadsThePagesAndDecodesEveryPicture) {
   if (std::system("command -v chromium > /dev/null 2>&1") != 0) GTEST_SKIP() << "chromium is not installed";
   // A page script writes, once everything has loaded, how many images there
   // are and how many decoded (naturalWidth > 0) into the DOM that --dump-dom prints.
-  const fs::path page = report() / "5-curvature-wrong.html";
-  std::string html = test::read_text(page);
   const std::string probe =
       "<script>window.addEventListener('load',function(){var i=document.images,n=0;"
       "for(var k=0;k<i.length;k++)if(i[k].complete&&i[k].naturalWidth>0)n++;"
       "var d=document.createElement('div');d.id='probe';d.textContent='images '+i.length+' decoded '+n;"
       "document.body.appendChild(d);});</script>";
-  html.insert(html.rfind("</body>"), probe);
-  const fs::path probed = report() / "probe.html";
-  test::write_text(probed, html);
-  const std::string flags = " --headless --no-sandbox --disable-gpu --allow-file-access-from-files --virtual-time-budget=5000 ";
-  const auto dom = test::run("timeout 120 chromium" + flags + "--dump-dom 'file://" + probed.string() + "'");
+  const auto dom = test::chromium_dom_with_probe(report() / "5-curvature-wrong.html", probe, 5000);
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("images (\\d+) decoded (\\d+)"))) << dom.out.substr(0, 2000);
@@ -93,6 +87,7 @@ TEST_F(HtmlReport, ChromiumLoadsThePagesAndDecodesEveryPicture) {
   EXPECT_EQ(std::stoi(m[1]), 6);  // a picture and a curvature plot for each of the three tasks
   EXPECT_NE(dom.out.find("this is the rectifying plane at P"), std::string::npos);
   const std::string shot = dir_->file("shot.png");
+  const std::string flags = " --headless --no-sandbox --disable-gpu --allow-file-access-from-files --virtual-time-budget=5000 ";
   const auto s = test::run("timeout 120 chromium" + flags + "--window-size=1000,800 --screenshot=" + shot + " 'file://" +
                            (report() / "index.html").string() + "'");
   ASSERT_EQ(s.exit_code, 0) << s.err;

@@ -108,18 +108,12 @@ TEST(ReportVideos, ChromiumLoadsTheEmbeddedVideoWithItsDuration) {
   const double length = session_length(kHelixSession);
   ASSERT_GT(length, o.video_style.max_seconds);  // so the video plays faster than the session
   // The page's own <video>, probed: its duration once its metadata loaded, or its media error.
-  std::string html = test::read_text(page);
   const std::string probe =
       "<div id=\"probe\"></div><script>var v=document.querySelector('video'),p=document.getElementById('probe');"
       "function show(){p.textContent='duration '+(v.readyState>0?v.duration:'none')+' error '+"
       "(v.error?v.error.code:0);}"
       "v.addEventListener('loadedmetadata',show);v.addEventListener('error',show);show();</script>";
-  html.insert(html.rfind("</body>"), probe);
-  const fs::path probed = dir.path() / "report" / "probe.html";
-  test::write_text(probed, html);
-  const auto dom = test::run(
-      "timeout 120 chromium --headless --no-sandbox --disable-gpu --allow-file-access-from-files "
-      "--virtual-time-budget=20000 --dump-dom 'file://" + probed.string() + "'");
+  const auto dom = test::chromium_dom_with_probe(page, probe, 20000);
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("duration ([0-9.]+|none) error ([0-9]+)")))
