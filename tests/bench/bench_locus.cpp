@@ -20,29 +20,12 @@ void apply_all(c3d::Construction& c, const char* scene) {
   c3d::read_scene(in, [&](std::size_t, const json& cmd) { c.apply(cmd); });
 }
 
+using c3d::test::kCarriedCircle;
 using c3d::test::kHelixCentre;
 using c3d::test::kMidpointCircle;
 
-const char* const kCylinder = R"(
-{"op":"point","id":"O","at":[0,0,0]}
-{"op":"point","id":"Z","at":[0,0,1]}
-{"op":"line","id":"g","through":["O","Z"]}
-{"op":"point_on","id":"P","object":"g","t":0.2}
-{"op":"point","id":"A","at":[1,0,0]}
-{"op":"point","id":"A2","at":[1,0,1]}
-{"op":"line","id":"m1","through":["A","A2"]}
-{"op":"point","id":"B1","at":[0,1,0]}
-{"op":"point","id":"B2","at":[0,1,1]}
-{"op":"line","id":"m2","through":["B1","B2"]}
-{"op":"plane_normal_to_line","id":"pi","line":"g","point":"P"}
-{"op":"intersect","id":"X","of":["pi","m1"]}
-{"op":"intersect","id":"Y","of":["pi","m2"]}
-{"op":"circle","id":"k","center":"P","point":"X","plane_point":"Y"}
-{"op":"locus_surface","id":"L","curve":"k","driver":"P","range":[0,2]}
-)";
-
-/// Drags a free point the locus depends on: A (the midpoint's end, the
-/// circle's centre) or O (the helix's axis foot).
+/// Drags a free point the locus depends on: A (the midpoint's end), A1 (on
+/// a line the carried circle meets) or O (the helix's axis foot).
 void drag(benchmark::State& state, const char* scene, const char* id = "A") {
   c3d::Construction c;
   apply_all(c, scene);
@@ -55,7 +38,7 @@ void drag(benchmark::State& state, const char* scene, const char* id = "A") {
 
 void BM_LocusDragMidpointCircle(benchmark::State& state) { drag(state, kMidpointCircle); }
 void BM_LocusDragHelixCentre(benchmark::State& state) { drag(state, kHelixCentre, "O"); }
-void BM_LocusSurfaceDragCylinder(benchmark::State& state) { drag(state, kCylinder); }
+void BM_LocusSurfaceDragCylinder(benchmark::State& state) { drag(state, kCarriedCircle, "A1"); }
 
 }  // namespace
 

@@ -31,4 +31,25 @@ const char* const kHelixCentre = R"(
 {"op":"locus","id":"L","point":"C","driver":"P"}
 )";
 
+// A unit circle about P in the plane normal to the z axis through P, P
+// glued to the axis (t in [0, 2]): the circle carried along the axis sweeps
+// the cylinder of radius 1 and height 2, area 4 pi.
+const char* const kCarriedCircle = R"(
+{"op":"point","id":"O","at":[0,0,0]}
+{"op":"point","id":"Z","at":[0,0,1]}
+{"op":"line","id":"g","through":["O","Z"]}
+{"op":"point_on","id":"P","object":"g","t":0.2}
+{"op":"point","id":"A1","at":[1,0,0]}
+{"op":"point","id":"A2","at":[1,0,1]}
+{"op":"line","id":"m1","through":["A1","A2"]}
+{"op":"point","id":"B1","at":[0,1,0]}
+{"op":"point","id":"B2","at":[0,1,1]}
+{"op":"line","id":"m2","through":["B1","B2"]}
+{"op":"plane_normal_to_line","id":"pi","line":"g","point":"P"}
+{"op":"intersect","id":"X","of":["pi","m1"]}
+{"op":"intersect","id":"Y","of":["pi","m2"]}
+{"op":"circle","id":"k","center":"P","point":"X","plane_point":"Y"}
+{"op":"locus_surface","id":"S","curve":"k","driver":"P","range":[0,2]}
+)";
+
 }  // namespace c3d::test

@@ -257,23 +257,7 @@ TEST(Locus, ReplaysAndCheckpointsAreBitExact) {
 }
 
 TEST(LocusSurface, ACircleCarriedAlongALineSweepsACylinder) {
-  Scene s(R"(
-{"op":"point","id":"O","at":[0,0,0]}
-{"op":"point","id":"Z","at":[0,0,1]}
-{"op":"line","id":"g","through":["O","Z"]}
-{"op":"point_on","id":"P","object":"g","t":0.2}
-{"op":"point","id":"A1","at":[1,0,0]}
-{"op":"point","id":"A2","at":[1,0,1]}
-{"op":"line","id":"m1","through":["A1","A2"]}
-{"op":"point","id":"B1","at":[0,1,0]}
-{"op":"point","id":"B2","at":[0,1,1]}
-{"op":"line","id":"m2","through":["B1","B2"]}
-{"op":"plane_normal_to_line","id":"pi","line":"g","point":"P"}
-{"op":"intersect","id":"X","of":["pi","m1"]}
-{"op":"intersect","id":"Y","of":["pi","m2"]}
-{"op":"circle","id":"k","center":"P","point":"X","plane_point":"Y"}
-{"op":"locus_surface","id":"S","curve":"k","driver":"P","range":[0,2]}
-)");
+  Scene s(c3d::test::kCarriedCircle);
   ASSERT_TRUE(s.defined("S")) << s.reason("S");
   EXPECT_NEAR(s.num("S", "area"), 4 * M_PI, 1e-6);
   double worst = 0;
