@@ -147,6 +147,7 @@ c3d::tools::Runner add_grade_command(CLI::App& app) {
                   "the session's video on each student's page: on, off, or auto (on when the report has pictures "
                   "and the videos are cheap; docs/grader.md)")
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  cmd->footer("Other subcommands: c3d-grade report GRADEBOOK -o DIR | selftest EXERCISE.json | make-session ...");
   return [a] { return grade(*a); };
 }
 
