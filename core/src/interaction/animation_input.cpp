@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "c3d/core/errors.h"
+#include "c3d/core/number_text.h"
 #include "interaction/layer_impl.h"
 
 namespace c3d::interaction {
@@ -124,8 +125,8 @@ void InteractionLayer::Impl::press_animate(LayerOutput& out, double t, UserState
         {"to", a.run.to},
         {"token", a.token}});
   set_status(out, t, u,
-             "animating " + a.id + ": " + a.field + " from " + detail::format_number(a.run.from) + " to " +
-                 detail::format_number(a.run.to) + ", " + detail::format_number(a.run.speed) + " per s" +
+             "animating " + a.id + ": " + a.field + " from " + number_text(a.run.from) + " to " +
+                 number_text(a.run.to) + ", " + number_text(a.run.speed) + " per s" +
                  (mode == AnimationMode::Bounce ? ", back and forth" : ", once"),
              false);
   // The first set: the start value at the press's own time.
@@ -166,13 +167,13 @@ void InteractionLayer::Impl::press_speed(LayerOutput& out, double t, UserState& 
   if (k == u.speed_exponent) {
     set_status(out, t, u,
                std::string(step > 0 ? "Faster" : "Slower") + ": the animation is at its " +
-                   (step > 0 ? "fastest" : "slowest") + " (the whole range in " + detail::format_number(seconds) + " s)",
+                   (step > 0 ? "fastest" : "slowest") + " (the whole range in " + number_text(seconds) + " s)",
                true);
     return;
   }
   u.speed_exponent = k;
   ordered_json data = {{"user", u.user}, {"phase", "speed"}, {"seconds", seconds}};
-  std::string text = "animation speed: the whole range in " + detail::format_number(seconds) + " s";
+  std::string text = "animation speed: the whole range in " + number_text(seconds) + " s";
   if (u.animation) {
     // The running run goes on from where it is now, in its direction, at the new speed.
     UserState::Animation& a = *u.animation;
@@ -181,7 +182,7 @@ void InteractionLayer::Impl::press_speed(LayerOutput& out, double t, UserState& 
     data["field"] = a.field;
     data["speed"] = a.run.speed;
     data["token"] = a.token;
-    text += " (" + a.id + ": " + detail::format_number(a.run.speed) + " per s)";
+    text += " (" + a.id + ": " + number_text(a.run.speed) + " per s)";
   }
   emit(out, t, "animation", std::move(data));
   set_status(out, t, u, text, false);

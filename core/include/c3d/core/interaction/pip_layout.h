@@ -92,7 +92,6 @@ enum class SystemButton : uint8_t {
   Faster,       // double it
 };
 inline constexpr int kSystemButtonCount = 17;
-std::string_view system_button_name(SystemButton b);  // "point", "frenet", ...
 
 /// A slider of the Transform menu: it sets the field of its name of a
 /// selected object that has one (`set`, live while dragged), and gives the
