@@ -104,6 +104,23 @@ class FakeClock {
   double t_ = 0;
 };
 
+/// A pen sample 0.05 s after the clock's last, at `pos` with `buttons`.
+inline SampleMessage pen_at(const Vec3& pos, int64_t buttons, FakeClock& clock) {
+  SampleMessage s;
+  clock.advance(0.05);
+  s.t = clock.t();
+  s.device = interaction::DeviceType::Pen;
+  s.pos = pos;
+  s.buttons = buttons;
+  return s;
+}
+
+/// User 0 presses and releases the pen at a place in the scene (point mode
+/// off: selects what is there).
+inline void click_at(Room& room, ConnectionClock& cc, RoomClient& reply, FakeClock& clock, const Vec3& at) {
+  for (int64_t b : {0, 1, 0}) room.handle(0, cc, pen_at(at, b, clock), reply, clock.now());
+}
+
 /// The PIP of the tests' users lies flat at (1, 0, 0), writing side up.
 inline const Vec3 kPipAt{1.0, 0.0, 0.0};
 

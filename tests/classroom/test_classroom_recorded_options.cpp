@@ -25,6 +25,7 @@ namespace {
 using nlohmann::json;
 using test::CapturingClient;
 using test::FakeClock;
+using test::click_at;
 
 constexpr const char* kExercise = R"({
   "exercise": "mid", "title": "Midpoint, no symmetry plane",
@@ -33,20 +34,6 @@ constexpr const char* kExercise = R"({
   "self_check": {"max_checks": 2},
   "forbid": ["symmetry_plane"]
 })";
-
-SampleMessage pen_at(const Vec3& pos, int64_t buttons, FakeClock& clock) {
-  SampleMessage s;
-  clock.advance(0.05);
-  s.t = clock.t();
-  s.device = interaction::DeviceType::Pen;
-  s.pos = pos;
-  s.buttons = buttons;
-  return s;
-}
-
-void press_at(Room& room, ConnectionClock& cc, RoomClient& reply, FakeClock& clock, const Vec3& at) {
-  for (int64_t b : {0, 1, 0}) room.handle(0, cc, pen_at(at, b, clock), reply, clock.now());
-}
 
 /// Where the full panel (nothing forbidden) has a widget, Construct open.
 Vec3 full_panel_tip(const std::string& name) {
@@ -123,13 +110,13 @@ TEST(ClassroomRecordedOptions, ARoomsSamplesReplayWithItsSelfCheckAndForbiddenBu
   test::press_widget(*room, 0, cc, *client, clock, "sys:check");
   for (int i = 0; i < 3000 && checks_received(*client) < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(checks_received(*client), 1u);
-  press_at(*room, cc, *client, clock, Vec3(0, 0, 0.3));    // select A
-  press_at(*room, cc, *client, clock, Vec3(0.2, 0, 0.3));  // and B
+  click_at(*room, cc, *client, clock, Vec3(0, 0, 0.3));    // select A
+  click_at(*room, cc, *client, clock, Vec3(0.2, 0, 0.3));  // and B
   test::press_widget(*room, 0, cc, *client, clock, "tab:Construct");
   // Where the full panel has symmetry plane: this room's panel has the next button there.
-  press_at(*room, cc, *client, clock, full_panel_tip("op:symmetry_plane"));
+  click_at(*room, cc, *client, clock, full_panel_tip("op:symmetry_plane"));
   EXPECT_EQ(room->status().commands, 2u) << "the forbidden symmetry plane was made";
-  press_at(*room, cc, *client, clock, full_panel_tip("op:midpoint"));
+  click_at(*room, cc, *client, clock, full_panel_tip("op:midpoint"));
   ASSERT_EQ(room->status().commands, 3u) << "the midpoint by pen";
   classroom.close();
   const std::string path = *classroom.journal_path(created.room);

@@ -23,6 +23,8 @@ namespace {
 using nlohmann::json;
 using test::CapturingClient;
 using test::FakeClock;
+using test::click_at;
+using test::pen_at;
 
 constexpr const char* kExercise = R"({
   "exercise": "mid", "title": "Midpoint",
@@ -31,21 +33,6 @@ constexpr const char* kExercise = R"({
   "vary": [{"id": "A", "within": 0.05}], "trials": 3,
   "self_check": {"max_checks": 2}
 })";
-
-SampleMessage pen_at(const Vec3& pos, int64_t buttons, FakeClock& clock) {
-  SampleMessage s;
-  clock.advance(0.05);
-  s.t = clock.t();
-  s.device = interaction::DeviceType::Pen;
-  s.pos = pos;
-  s.buttons = buttons;
-  return s;
-}
-
-/// Clicks at a place in the scene (point mode off: selects what is there).
-void click(Room& room, ConnectionClock& cc, RoomClient& reply, FakeClock& clock, const Vec3& at) {
-  for (int64_t b : {0, 1, 0}) room.handle(0, cc, pen_at(at, b, clock), reply, clock.now());
-}
 
 /// Presses a widget of the panel with `open` as the open menu.
 void press_open(Room& room, ConnectionClock& cc, RoomClient& reply, FakeClock& clock, Menu open,
@@ -132,8 +119,8 @@ TEST(ClassroomSelfCheck, CheckAnswersPerTaskWithHintsWithinTheExercisesLimit) {
   EXPECT_NE(u1["help"].get<std::string>().find("midpoint of A and B: not yet"), std::string::npos) << u1["help"];
 
   // Build the midpoint with pen and PIP, then check again: done.
-  click(*room, cc, *client, clock, Vec3(0, 0, 0.3));
-  click(*room, cc, *client, clock, Vec3(0.2, 0, 0.3));
+  click_at(*room, cc, *client, clock, Vec3(0, 0, 0.3));
+  click_at(*room, cc, *client, clock, Vec3(0.2, 0, 0.3));
   test::press_widget(*room, 0, cc, *client, clock, "tab:Construct");
   press_open(*room, cc, *client, clock, Menu::Construct, "op:midpoint");
   ASSERT_EQ(room->status().commands, 3u) << "the midpoint by pen";
