@@ -71,7 +71,7 @@ struct ConstructionSnapshot::Impl {
   };
   Construction* construction = nullptr;
   std::vector<std::shared_ptr<const Definition>> definitions;
-  std::vector<std::shared_ptr<Evaluation>> evaluations;  // placeholders until rebuilt
+  std::vector<std::shared_ptr<Evaluation>> evaluations;  // allocated at decoding, filled when rebuilt
   std::vector<std::optional<Build>> builds;              // set while pending
   std::unordered_map<const Evaluation*, std::size_t> index_of;
   std::size_t pending = 0;
@@ -515,7 +515,7 @@ void ConstructionSnapshot::materialize(Construction& c, Impl& m, std::size_t eva
     return out;
   };
   auto done = [&](std::size_t x, const std::shared_ptr<const Evaluation>& rebuilt) {
-    *m.evaluations[x] = *rebuilt;  // the placeholder every holder shares
+    *m.evaluations[x] = *rebuilt;  // fills the object every holder already shares
     std::get_deleter<PendingRebuild>(m.evaluations[x])->pending = false;
     m.builds[x].reset();
     --m.pending;

@@ -27,6 +27,18 @@ using J = nlohmann::ordered_json;  // commands and events are ordered: compare w
 
 inline void exec(Construction& c, const std::string& command) { c.apply(json::parse(command)); }
 
+/// A circle of radius 0.1 about the origin in the xy plane, running from +x
+/// towards +y (its point at parameter s is 0.1 (cos s, sin s, 0)), and P glued
+/// to it nearest `near` (JSON "[x,y,z]"): the animation tests' scene.
+inline Construction& with_circle_and_point(Construction& c, const std::string& near) {
+  exec(c, R"({"op":"point","id":"O","at":[0,0,0]})");
+  exec(c, R"({"op":"point","id":"X","at":[0.1,0,0]})");
+  exec(c, R"({"op":"point","id":"Y","at":[0,0.1,0]})");
+  exec(c, R"({"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"})");
+  exec(c, R"({"op":"point_on","id":"P","object":"k","near":)" + near + "}");
+  return c;
+}
+
 /// Grid and generated names ("G" + 1 + 2 = "G12"), without string
 /// concatenation chains (GCC 12's false -Wrestrict, PR 105651).
 inline std::string name(const char* prefix, int i, int j = -1) {

@@ -18,20 +18,8 @@ using namespace c3d::itest;
 
 constexpr double kR = 0.1;
 
-/// A circle of radius 0.1 about the origin in the xy plane, running from +x
-/// towards +y (so its point at parameter s is kR (cos s, sin s, 0)), and P on it.
-void circle_scene(Construction& c) {
-  exec(c, R"({"op":"point","id":"O","at":[0,0,0]})");
-  exec(c, R"({"op":"point","id":"X","at":[0.1,0,0]})");
-  exec(c, R"({"op":"point","id":"Y","at":[0,0.1,0]})");
-  exec(c, R"({"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"})");
-  exec(c, R"({"op":"point_on","id":"P","object":"k","near":[0.0707,0.0707,0]})");
-}
-
-Construction& with_circle(Construction& c) {
-  circle_scene(c);
-  return c;
-}
+/// P on the circle near [0.0707,0.0707,0].
+Construction& with_circle(Construction& c) { return with_circle_and_point(c, "[0.0707,0.0707,0]"); }
 
 /// The circle scene with P selected and Animate pressed by user 0.
 struct AnimatedCircle {
@@ -92,7 +80,7 @@ TEST(Animation, ClosedFormsOfBothModes) {
 
 TEST(Animation, SetsWithOneDragTokenAreOneUndoStepInTheLanguage) {
   Construction c;
-  circle_scene(c);
+  with_circle(c);
   const std::size_t before = c.undo_position();
   const Vec3 p0 = position(c, "P");
   for (double t : {0.5, 1.0, 1.5}) c.apply(json{{"op", "set"}, {"id", "P"}, {"t", t}, {"drag", "run"}});
@@ -161,7 +149,7 @@ TEST(Animation, GluedPointFollowsSpeedAndSampleTimesAndReversesAtTheEnds) {
 
 TEST(Animation, AWholeRunIsOneUndoStep) {
   Construction fresh;
-  circle_scene(fresh);
+  with_circle(fresh);
   const std::string before = state_hash(fresh);
   const Vec3 p_before = position(fresh, "P");
   const std::size_t undo_before = fresh.undo_position();
@@ -208,7 +196,7 @@ TEST(Animation, SamplesAndCommandsReplayBitExact) {
   EXPECT_EQ(dump(again), dump(rig.log));
   // The commands alone (what `c3d replay` applies): the recorded hash after each.
   Construction c3;
-  circle_scene(c3);
+  with_circle(c3);
   for (const auto& r : rig.log.commands) {
     c3.apply(json(r.command));
     ASSERT_TRUE(r.hash);

@@ -19,18 +19,8 @@ using namespace c3d::itest;
 
 const double kTwoPi = 2 * std::numbers::pi;
 
-void circle_scene(Construction& c) {
-  exec(c, R"({"op":"point","id":"O","at":[0,0,0]})");
-  exec(c, R"({"op":"point","id":"X","at":[0.1,0,0]})");
-  exec(c, R"({"op":"point","id":"Y","at":[0,0.1,0]})");
-  exec(c, R"({"op":"circle","id":"k","center":"O","point":"X","plane_point":"Y"})");
-  exec(c, R"({"op":"point_on","id":"P","object":"k","near":[0.0999,0.001,0]})");
-}
-
-Construction& with_circle(Construction& c) {
-  circle_scene(c);
-  return c;
-}
+/// P on the circle near [0.0999,0.001,0].
+Construction& with_circle(Construction& c) { return with_circle_and_point(c, "[0.0999,0.001,0]"); }
 
 
 std::vector<journal::CommandRecord> run_sets(const LayerOutput& o, const std::string& token) {
