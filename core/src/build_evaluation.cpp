@@ -1,5 +1,7 @@
 #include "build_evaluation.h"
 
+#include <algorithm>
+
 #include <Standard_Failure.hxx>
 
 namespace c3d {
@@ -10,22 +12,22 @@ namespace {
 /// reason: an input that was undefined when referenced (OperationSpec::results)
 /// and turned out another kind.
 std::optional<std::string> input_of_wrong_kind(const Definition& def, const BuildInputs& inputs) {
-  for (std::size_t i = 0; i < def.fields.size(); ++i) {
+  std::optional<std::string> reason;
+  for (std::size_t i = 0; i < def.fields.size() && !reason; ++i) {
     const FieldSpec& f = def.op->fields[i];
     if (f.kinds.empty()) continue;
-    std::vector<Ref> refs;
-    if (auto* r = std::get_if<Ref>(&def.fields[i])) refs.push_back(*r);
-    else if (auto* l = std::get_if<std::vector<Ref>>(&def.fields[i])) refs = *l;
-    else if (auto* g = std::get_if<std::vector<std::vector<Ref>>>(&def.fields[i]))
-      for (const auto& row : *g) refs.insert(refs.end(), row.begin(), row.end());
-    for (const Ref& r : refs) {
+    auto check = [&](const Ref& r) {
       const Value* v = inputs.value_of(r.slot);
-      if (v && !f.kinds.contains(kind_of(*v)))
-        return "its input '" + inputs.id_of(r.slot) + "' is a " + std::string(kind_name(kind_of(*v))) +
-               ", and '" + f.name + "' takes a " + f.kinds.describe();
-    }
+      if (!reason && v && !f.kinds.contains(kind_of(*v)))
+        reason = "its input '" + inputs.id_of(r.slot) + "' is a " + std::string(kind_name(kind_of(*v))) +
+                 ", and '" + f.name + "' takes a " + f.kinds.describe();
+    };
+    if (auto* r = std::get_if<Ref>(&def.fields[i])) check(*r);
+    else if (auto* l = std::get_if<std::vector<Ref>>(&def.fields[i])) std::for_each(l->begin(), l->end(), check);
+    else if (auto* g = std::get_if<std::vector<std::vector<Ref>>>(&def.fields[i]))
+      for (const auto& row : *g) std::for_each(row.begin(), row.end(), check);
   }
-  return std::nullopt;
+  return reason;
 }
 
 }  // namespace
